@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.25)
+project(posebench VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the bench measures speed, and a Debug renderer is 10x slower.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Determinism: no -ffast-math and no FMA contraction, so floats are the same on every x86-64.
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter -ffp-contract=off)
+
+option(POSEBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(POSEBENCH_BUILD_BENCH "Build the Google Benchmark suites" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d)
+
+# algorithms/ builds on its own (Eigen + OpenCV only): an estimator can be lifted out.
+add_subdirectory(algorithms)
+
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(assimp REQUIRED)
+add_subdirectory(sim)
+add_subdirectory(bench)
+
+if(POSEBENCH_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,16 @@
+file(GLOB POSEBENCH_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER POSEBENCH_BENCH_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
+add_library(posebench_bench ${POSEBENCH_BENCH_SOURCES})
+target_link_libraries(posebench_bench PUBLIC posebench_sim posebench_common)
+
+add_executable(posebench main.cpp)
+target_link_libraries(posebench PRIVATE posebench_bench)
+
+if(POSEBENCH_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  file(GLOB POSEBENCH_MICRO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/micro/*.cpp)
+  if(POSEBENCH_MICRO_SOURCES)
+    add_executable(posebench_micro ${POSEBENCH_MICRO_SOURCES})
+    target_link_libraries(posebench_micro PRIVATE posebench_bench benchmark::benchmark)
+  endif()
+endif()

@@ -1,0 +1,8 @@
+# One test binary; files mirror the source tree (tests/sim/camera_test.cpp tests sim/camera.*).
+file(GLOB_RECURSE POSEBENCH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(posebench_tests ${POSEBENCH_TEST_SOURCES})
+target_link_libraries(posebench_tests PRIVATE posebench_bench GTest::gtest GTest::gtest_main)
+target_compile_definitions(posebench_tests PRIVATE
+  POSEBENCH_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+include(GoogleTest)
+gtest_discover_tests(posebench_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
