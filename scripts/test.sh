@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Builds posebench and runs the whole test suite. Installs what it needs first, so it works on a
+# fresh Debian 12 machine. This is the README's test command and what .ci/run calls.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+build_dir=${POSEBENCH_BUILD_DIR:-build}
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release
+cmake --build "$build_dir" -j"$(nproc)"
+# One test process per core; each test renders with its own GL context.
+ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)"

@@ -1,0 +1,543 @@
+#include "sim/scenario/scenario.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
+
+#include "algorithms/common/rotation.h"
+
+namespace posebench::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ParseError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+std::string Where(const std::string& file, const YAML::Node& n) {
+  const YAML::Mark m = n.Mark();
+  if (m.line < 0) return file;
+  return file + ":" + std::to_string(m.line + 1);
+}
+
+// A mapping whose keys are checked: every key read is marked, and Finish() rejects the rest.
+class Map {
+ public:
+  Map(const YAML::Node& node, const std::string& file, std::string context)
+      : node_(node), file_(file), context_(std::move(context)) {
+    if (!node.IsMap()) {
+      throw ParseError(Where(file, node) + ": " + context_ + " must be a mapping of keys");
+    }
+  }
+
+  int Line() const { return node_.Mark().line + 1; }
+  const std::string& File() const { return file_; }
+
+  bool Has(const char* key) {
+    allowed_.insert(key);
+    return static_cast<bool>(node_[key]);
+  }
+
+  YAML::Node Node(const char* key) {
+    allowed_.insert(key);
+    return node_[key];
+  }
+
+  std::string Error(const YAML::Node& n, const std::string& key, const std::string& what) const {
+    return Where(file_, n) + ": " + context_ + "." + key + ": " + what;
+  }
+
+  double Number(const char* key, double fallback, double lo, double hi) {
+    YAML::Node n = Node(key);
+    if (!n) return fallback;
+    return AsNumber(n, key, lo, hi);
+  }
+
+  double AsNumber(const YAML::Node& n, const std::string& key, double lo, double hi) const {
+    double v;
+    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v)) {
+      throw ParseError(Error(n, key, "expected a number, got '" + Dump(n) + "'"));
+    }
+    if (v < lo || v > hi) {
+      std::ostringstream s;
+      s << "expected a value in [" << lo << ", " << hi << "], got " << v;
+      throw ParseError(Error(n, key, s.str()));
+    }
+    return v;
+  }
+
+  int Integer(const char* key, int fallback, int lo, int hi) {
+    YAML::Node n = Node(key);
+    if (!n) return fallback;
+    long long v;
+    if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v)) {
+      throw ParseError(Error(n, key, "expected an integer, got '" + Dump(n) + "'"));
+    }
+    if (v < lo || v > hi) {
+      throw ParseError(Error(n, key, "expected an integer in [" + std::to_string(lo) + ", " +
+                                         std::to_string(hi) + "], got " + std::to_string(v)));
+    }
+    return static_cast<int>(v);
+  }
+
+  bool Bool(const char* key, bool fallback) {
+    YAML::Node n = Node(key);
+    if (!n) return fallback;
+    bool v;
+    if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) {
+      throw ParseError(Error(n, key, "expected true or false, got '" + Dump(n) + "'"));
+    }
+    return v;
+  }
+
+  std::string String(const char* key, const std::string& fallback) {
+    YAML::Node n = Node(key);
+    if (!n) return fallback;
+    if (!n.IsScalar()) throw ParseError(Error(n, key, "expected a string"));
+    return n.Scalar();
+  }
+
+  std::string Choice(const char* key, const std::string& fallback,
+                     const std::vector<std::string>& choices) {
+    const std::string v = String(key, fallback);
+    for (const auto& c : choices) {
+      if (v == c) return v;
+    }
+    std::string list;
+    for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
+    throw ParseError(Error(Node(key), key, "expected one of " + list + ", got '" + v + "'"));
+  }
+
+  Eigen::VectorXd Vector(const char* key, const Eigen::VectorXd& fallback, int size, double lo,
+                         double hi) {
+    YAML::Node n = Node(key);
+    if (!n) return fallback;
+    return AsVector(n, key, size, lo, hi);
+  }
+
+  Eigen::VectorXd AsVector(const YAML::Node& n, const std::string& key, int size, double lo,
+                           double hi) const {
+    if (!n.IsSequence() || static_cast<int>(n.size()) != size) {
+      throw ParseError(Error(n, key, "expected a list of " + std::to_string(size) + " numbers"));
+    }
+    Eigen::VectorXd v(size);
+    for (int i = 0; i < size; ++i) v[i] = AsNumber(n[i], key + "[" + std::to_string(i) + "]", lo, hi);
+    return v;
+  }
+
+  void Finish() const {
+    for (const auto& kv : node_) {
+      const std::string key = kv.first.Scalar();
+      if (!allowed_.count(key)) {
+        std::string list;
+        for (const auto& a : allowed_) list += (list.empty() ? "" : ", ") + a;
+        throw ParseError(Where(file_, kv.first) + ": " + context_ + ": unknown key '" + key +
+                         "' (expected one of: " + list + ")");
+      }
+    }
+  }
+
+  static std::string Dump(const YAML::Node& n) {
+    if (n.IsScalar()) return n.Scalar();
+    YAML::Emitter e;
+    e << YAML::Flow << n;
+    return e.c_str();
+  }
+
+ private:
+  YAML::Node node_;
+  std::string file_;
+  std::string context_;
+  std::set<std::string> allowed_;
+};
+
+std::string ResolveDataFile(const std::string& name, const std::string& scenario_path,
+                            const std::string& where) {
+  if (fs::path(name).is_absolute()) {
+    if (fs::exists(name)) return name;
+    throw ParseError(where + ": file '" + name + "' does not exist");
+  }
+  std::string tried;
+  for (const auto& dir : DataSearchPath(scenario_path)) {
+    const fs::path p = fs::path(dir) / name;
+    if (fs::exists(p)) return fs::weakly_canonical(p).string();
+    tried += (tried.empty() ? "" : ", ") + dir;
+  }
+  throw ParseError(where + ": file '" + name + "' not found (searched " + tried + ")");
+}
+
+MotionSpec ParseMotion(const YAML::Node& node, const std::string& file, const std::string& ctx,
+                       const std::string& scenario_path) {
+  Map m(node, file, ctx);
+  MotionSpec s;
+  s.line = m.Line();
+  const bool has_clip = m.Has("clip");
+  const bool has_bvh = m.Has("bvh");
+  if (has_clip == has_bvh) {
+    throw ParseError(Where(file, node) + ": " + ctx + ": give exactly one of 'clip' or 'bvh'");
+  }
+  if (has_clip) s.clip = m.String("clip", "");
+  if (has_bvh) {
+    s.bvh_path = ResolveDataFile(m.String("bvh", ""), scenario_path, Where(file, m.Node("bvh")) +
+                                                                         ": " + ctx + ".bvh");
+    s.first_frame = m.Integer("first_frame", 0, 0, 10000000);
+    s.last_frame = m.Integer("last_frame", -1, -1, 10000000);
+    if (s.last_frame >= 0 && s.last_frame < s.first_frame) {
+      throw ParseError(m.Error(m.Node("last_frame"), "last_frame",
+                               "must be -1 (to the end) or at least first_frame"));
+    }
+  }
+  s.duration_s = m.Number("duration_s", 0.0, 0.0, 3600.0);
+  s.speed_mps = m.Number("speed_mps", 0.0, 0.0, 5.0);
+  s.angle_deg = m.Number("angle_deg", 0.0, -360.0, 360.0);
+  s.hold_s = m.Number("hold_s", 0.0, 0.0, 60.0);
+  if (m.Has("side")) s.side = m.Choice("side", "", {"left", "right", "both"});
+  if (YAML::Node p = m.Node("path_xz_m")) {
+    if (!p.IsSequence() || p.size() < 2) {
+      throw ParseError(m.Error(p, "path_xz_m", "expected a list of at least two [x, z] points"));
+    }
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Eigen::VectorXd v = m.AsVector(p[i], "path_xz_m[" + std::to_string(i) + "]", 2, -50, 50);
+      s.path_xz_m.emplace_back(v[0], v[1]);
+    }
+  }
+  m.Finish();
+  return s;
+}
+
+void ParseBody(Map& person, PersonSpec* p) {
+  YAML::Node b = person.Node("body");
+  if (!b) return;
+  Map m(b, person.File(), "people[].body");
+  p->body_overridden = true;
+  p->body.height_m = m.Number("height_m", p->body.height_m, 0.5, 2.5);
+  p->body.global_scale = m.Number("global_scale", p->body.global_scale, 0.5, 1.5);
+  p->body.width_factor = m.Number("width_factor", p->body.width_factor, 0.5, 2.0);
+  if (YAML::Node seg = m.Node("segments_m")) {
+    Map sm(seg, person.File(), "people[].body.segments_m");
+    for (const auto& key : common::SegmentLengths::Keys()) {
+      if (sm.Has(key.c_str())) p->body.overrides_m[key] = sm.Number(key.c_str(), 0.0, 0.01, 1.5);
+    }
+    sm.Finish();
+  }
+  m.Finish();
+}
+
+CameraSpec ParseCamera(const YAML::Node& node, const std::string& file, const std::string& ctx) {
+  Map m(node, file, ctx);
+  CameraSpec c;
+  c.line = m.Line();
+  c.name = m.String("name", "camera");
+  for (char ch : c.name) {
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-')) {
+      throw ParseError(m.Error(m.Node("name"), "name", "use letters, digits, '_' and '-' only"));
+    }
+  }
+  const std::string model = m.Choice("model", "kinect_v1", {"kinect_v1", "pinhole", "fisheye"});
+  const int width = m.Integer("width_px", model == "kinect_v1" ? 640 : 640, 16, 4096);
+  const int height = m.Integer("height_px", 480, 16, 4096);
+  if (model == "kinect_v1") {
+    common::PinholeCamera k = common::PinholeCamera::KinectV1();
+    if (width != 640 || height != 480) k = k.Scaled(width, height);
+    c.model = k;
+  } else if (model == "pinhole") {
+    const double hfov = m.Number("hfov_deg", 60.0, 5.0, 170.0);
+    common::PinholeCamera p = common::PinholeCamera::FromFov(width, height, common::DegToRad(hfov));
+    if (YAML::Node d = m.Node("distortion")) {
+      const Eigen::VectorXd v = m.AsVector(d, "distortion", 5, -2.0, 2.0);
+      for (int i = 0; i < 5; ++i) p.distortion[i] = v[i];
+    }
+    c.model = p;
+  } else {
+    const double fov = m.Number("fov_deg", 185.0, 30.0, 240.0);
+    common::FisheyeCamera f = common::FisheyeCamera::Equidistant(width, height, common::DegToRad(fov));
+    if (YAML::Node d = m.Node("distortion")) {
+      const Eigen::VectorXd v = m.AsVector(d, "distortion", 4, -1.0, 1.0);
+      for (int i = 0; i < 4; ++i) f.distortion[i] = v[i];
+    }
+    c.model = f;
+  }
+  const std::string rig = m.Choice("rig", "static", {"static", "robot", "tilting_head"});
+  c.rig = rig == "static" ? RigKind::kStatic : rig == "robot" ? RigKind::kRobot : RigKind::kTiltingHead;
+  if (c.rig == RigKind::kStatic) {
+    c.position_m = m.Vector("position_m", c.position_m, 3, -50, 50);
+    c.look_at_m = m.Vector("look_at_m", c.look_at_m, 3, -50, 50);
+    if ((c.position_m - c.look_at_m).norm() < 1e-6) {
+      throw ParseError(m.Error(node, "look_at_m", "must differ from position_m"));
+    }
+    const Eigen::Vector3d dir = (c.look_at_m - c.position_m).normalized();
+    if (std::abs(dir.y()) > 0.999) {
+      throw ParseError(m.Error(node, "look_at_m",
+                               "the camera looks straight up or down; its roll is undefined"));
+    }
+  } else {
+    const Eigen::VectorXd xz = m.Vector("robot_xz_m", c.robot_xz_m, 2, -50, 50);
+    c.robot_xz_m = xz;
+    c.robot_yaw_deg = m.Number("robot_yaw_deg", c.robot_yaw_deg, -360, 360);
+    c.height_m = m.Number("height_m", c.height_m, 0.05, 5.0);
+    if (c.rig == RigKind::kRobot) {
+      c.pitch_deg = m.Number("pitch_deg", 0.0, -89.0, 89.0);
+    } else {
+      c.axis_to_camera_m = m.Vector("axis_to_camera_m", c.axis_to_camera_m, 3, -1, 1);
+      c.tilt_hold_s = m.Number("tilt_hold_s", c.tilt_hold_s, 0.01, 3600);
+      if (YAML::Node t = m.Node("tilt_deg")) {
+        if (!t.IsSequence() || t.size() == 0) {
+          throw ParseError(m.Error(t, "tilt_deg", "expected a list of tilt angles in degrees"));
+        }
+        c.tilt_deg.clear();
+        for (std::size_t i = 0; i < t.size(); ++i) {
+          c.tilt_deg.push_back(m.AsNumber(t[i], "tilt_deg[" + std::to_string(i) + "]", -89, 89));
+        }
+      }
+    }
+  }
+  if (YAML::Node s = m.Node("sensor")) {
+    Map sm(s, file, ctx + ".sensor");
+    c.sensor.depth = sm.Bool("depth", c.sensor.depth);
+    c.sensor.depth_noise = sm.Bool("depth_noise", c.sensor.depth_noise);
+    c.sensor.rgb_noise = sm.Bool("rgb_noise", c.sensor.rgb_noise);
+    c.sensor.exposure_gain = sm.Number("exposure_gain", c.sensor.exposure_gain, 0.05, 20.0);
+    sm.Finish();
+  }
+  if (std::holds_alternative<common::FisheyeCamera>(c.model)) c.sensor.depth = false;
+  m.Finish();
+  return c;
+}
+
+void ParseRoot(const YAML::Node& root, const std::string& path, Scenario* s) {
+  Map m(root, path, "scenario");
+  s->source_path = path;
+  s->name = m.String("name", fs::path(path).stem().string());
+  s->description = m.String("description", "");
+  s->fps = m.Number("fps", s->fps, 1.0, 240.0);
+  s->frames = m.Integer("frames", s->frames, 1, 100000);
+  s->seed = static_cast<std::uint64_t>(m.Integer("seed", 1, 0, 2147483647));
+
+  if (YAML::Node r = m.Node("room")) {
+    Map rm(r, path, "room");
+    s->room.floor = rm.Bool("floor", s->room.floor);
+    s->room.walls = rm.Bool("walls", s->room.walls);
+    s->room.clutter = rm.Bool("clutter", s->room.clutter);
+    s->room.size_m = rm.Vector("size_m", s->room.size_m, 3, 1.0, 50.0);
+    rm.Finish();
+  }
+  if (YAML::Node l = m.Node("light")) {
+    Map lm(l, path, "light");
+    s->light.ambient_rgb = lm.Vector("ambient_rgb", s->light.ambient_rgb, 3, 0.0, 4.0);
+    s->light.directional_rgb = lm.Vector("directional_rgb", s->light.directional_rgb, 3, 0.0, 4.0);
+    s->light.direction_to_light = lm.Vector("direction_to_light", s->light.direction_to_light, 3, -1e3, 1e3);
+    if (s->light.direction_to_light.norm() < 1e-9) {
+      throw ParseError(lm.Error(l, "direction_to_light", "must not be zero"));
+    }
+    s->light.shadows = lm.Bool("shadows", s->light.shadows);
+    if (YAML::Node ch = lm.Node("changes")) {
+      if (!ch.IsSequence()) throw ParseError(lm.Error(ch, "changes", "expected a list"));
+      for (std::size_t i = 0; i < ch.size(); ++i) {
+        Map cm(ch[i], path, "light.changes[" + std::to_string(i) + "]");
+        LightChange c;
+        c.time_s = cm.Number("time_s", 0.0, 0.0, 1e6);
+        c.ramp_s = cm.Number("ramp_s", 0.0, 0.0, 1e6);
+        c.ambient_scale = cm.Number("ambient_scale", 1.0, 0.0, 10.0);
+        c.directional_scale = cm.Number("directional_scale", 1.0, 0.0, 10.0);
+        cm.Finish();
+        s->light.changes.push_back(c);
+      }
+    }
+    lm.Finish();
+  }
+  if (YAML::Node ps = m.Node("people")) {
+    if (!ps.IsSequence()) throw ParseError(m.Error(ps, "people", "expected a list of people"));
+    if (ps.size() > 8) throw ParseError(m.Error(ps, "people", "at most 8 people"));
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      const std::string ctx = "people[" + std::to_string(i) + "]";
+      Map pm(ps[i], path, ctx);
+      PersonSpec p;
+      p.line = pm.Line();
+      p.preset = pm.String("preset", "default");
+      ParseBody(pm, &p);
+      if (YAML::Node st = pm.Node("start")) {
+        Map sm(st, path, ctx + ".start");
+        p.start_x_m = sm.Number("x_m", 0.0, -50, 50);
+        p.start_z_m = sm.Number("z_m", 0.0, -50, 50);
+        p.start_yaw_deg = sm.Number("yaw_deg", 0.0, -360, 360);
+        sm.Finish();
+      }
+      if (YAML::Node mo = pm.Node("motion")) {
+        if (!mo.IsSequence()) throw ParseError(pm.Error(mo, "motion", "expected a list of clips"));
+        for (std::size_t k = 0; k < mo.size(); ++k) {
+          p.motion.push_back(ParseMotion(mo[k], path, ctx + ".motion[" + std::to_string(k) + "]", path));
+        }
+      }
+      pm.Finish();
+      s->people.push_back(std::move(p));
+    }
+  }
+  if (YAML::Node pr = m.Node("props")) {
+    if (!pr.IsSequence()) throw ParseError(m.Error(pr, "props", "expected a list of props"));
+    for (std::size_t i = 0; i < pr.size(); ++i) {
+      const std::string ctx = "props[" + std::to_string(i) + "]";
+      Map pm(pr[i], path, ctx);
+      PropSpec p;
+      p.line = pm.Line();
+      if (!pm.Has("kind")) throw ParseError(Where(path, pr[i]) + ": " + ctx + ": missing key 'kind'");
+      p.kind = pm.String("kind", "");
+      p.position_m = pm.Vector("position_m", p.position_m, 3, -50, 50);
+      p.yaw_deg = pm.Number("yaw_deg", 0.0, -360, 360);
+      if (pm.Has("color_rgb")) p.color_rgb = pm.Vector("color_rgb", Eigen::Vector3d::Zero(), 3, 0, 1);
+      if (YAML::Node params = pm.Node("params")) {
+        if (!params.IsMap()) throw ParseError(pm.Error(params, "params", "expected a mapping"));
+        for (const auto& kv : params) {
+          p.params[kv.first.Scalar()] =
+              pm.AsNumber(kv.second, "params." + kv.first.Scalar(), -1e6, 1e6);
+        }
+      }
+      if (YAML::Node dk = pm.Node("door_deg")) {
+        // Either one angle or a list of [time_s, angle_deg] keys.
+        if (dk.IsScalar()) {
+          p.door_keys_deg.emplace_back(0.0, pm.AsNumber(dk, "door_deg", -180, 180));
+        } else if (dk.IsSequence()) {
+          for (std::size_t k = 0; k < dk.size(); ++k) {
+            const Eigen::VectorXd v = pm.AsVector(dk[k], "door_deg[" + std::to_string(k) + "]", 2, -1e6, 1e6);
+            if (v[1] < -180 || v[1] > 180) {
+              throw ParseError(pm.Error(dk[k], "door_deg", "angles must be in [-180, 180]"));
+            }
+            if (!p.door_keys_deg.empty() && v[0] < p.door_keys_deg.back().first) {
+              throw ParseError(pm.Error(dk[k], "door_deg", "key times must increase"));
+            }
+            p.door_keys_deg.emplace_back(v[0], v[1]);
+          }
+        } else {
+          throw ParseError(pm.Error(dk, "door_deg", "expected an angle or a list of [time_s, angle_deg]"));
+        }
+      }
+      pm.Finish();
+      s->props.push_back(std::move(p));
+    }
+  }
+  if (YAML::Node cs = m.Node("cameras")) {
+    if (!cs.IsSequence() || cs.size() == 0) {
+      throw ParseError(m.Error(cs, "cameras", "expected a non-empty list of cameras"));
+    }
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < cs.size(); ++i) {
+      CameraSpec c = ParseCamera(cs[i], path, "cameras[" + std::to_string(i) + "]");
+      if (!names.insert(c.name).second) {
+        throw ParseError(Where(path, cs[i]) + ": cameras[" + std::to_string(i) + "]: name '" +
+                         c.name + "' is used twice");
+      }
+      s->cameras.push_back(std::move(c));
+    }
+  } else {
+    s->cameras.push_back(CameraSpec{});
+  }
+  m.Finish();
+}
+
+}  // namespace
+
+std::vector<std::string> DataSearchPath(const std::string& scenario_path) {
+  std::vector<std::string> dirs;
+  const fs::path own = fs::path(scenario_path).parent_path();
+  dirs.push_back(own.empty() ? "." : own.string());
+  dirs.push_back((fs::path(POSEBENCH_SOURCE_DIR) / ".." / "shared" / "data" / "mocap").lexically_normal().string());
+  dirs.push_back((fs::path(POSEBENCH_SOURCE_DIR) / ".." / "shared" / "data").lexically_normal().string());
+  if (const char* extra = std::getenv("POSEBENCH_DATA")) dirs.push_back(extra);
+  return dirs;
+}
+
+bool ParseScenario(const std::string& text, const std::string& path, Scenario* out,
+                   std::string* error) {
+  try {
+    const YAML::Node root = YAML::Load(text);
+    if (!root.IsMap()) {
+      *error = path + ": expected a YAML mapping at the top level (a scenario)";
+      return false;
+    }
+    if (root["suite"]) {
+      *error = path + ": this is a suite file (it has 'suite:'), not a scenario";
+      return false;
+    }
+    Scenario s;
+    ParseRoot(root, path, &s);
+    *out = std::move(s);
+    return true;
+  } catch (const YAML::Exception& e) {
+    *error = path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg;
+  } catch (const ParseError& e) {
+    *error = e.what();
+  }
+  return false;
+}
+
+static bool ReadFile(const std::string& path, std::string* text, std::string* error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    *error = path + ": cannot open file";
+    return false;
+  }
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  *text = ss.str();
+  return true;
+}
+
+bool LoadScenario(const std::string& path, Scenario* out, std::string* error) {
+  std::string text;
+  if (!ReadFile(path, &text, error)) return false;
+  return ParseScenario(text, path, out, error);
+}
+
+bool IsSuiteFile(const std::string& path) {
+  try {
+    const YAML::Node root = YAML::LoadFile(path);
+    return root.IsMap() && root["suite"];
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+}
+
+bool LoadSuite(const std::string& path, Suite* out, std::string* error) {
+  std::string text;
+  if (!ReadFile(path, &text, error)) return false;
+  try {
+    const YAML::Node root = YAML::Load(text);
+    Map m(root, path, "suite");
+    Suite s;
+    s.source_path = path;
+    s.name = m.String("suite", fs::path(path).stem().string());
+    m.String("description", "");
+    YAML::Node list = m.Node("scenarios");
+    if (!list || !list.IsSequence() || list.size() == 0) {
+      throw ParseError(Where(path, root) + ": suite: expected 'scenarios:' with a list of files");
+    }
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      if (!list[i].IsScalar()) {
+        throw ParseError(Where(path, list[i]) + ": suite.scenarios[" + std::to_string(i) +
+                         "]: expected a file name");
+      }
+      const fs::path p = fs::path(path).parent_path() / list[i].Scalar();
+      if (!fs::exists(p)) {
+        throw ParseError(Where(path, list[i]) + ": suite.scenarios[" + std::to_string(i) +
+                         "]: file '" + p.string() + "' does not exist");
+      }
+      s.scenario_paths.push_back(p.lexically_normal().string());
+    }
+    m.Finish();
+    *out = std::move(s);
+    return true;
+  } catch (const YAML::Exception& e) {
+    *error = path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg;
+  } catch (const ParseError& e) {
+    *error = e.what();
+  }
+  return false;
+}
+
+}  // namespace posebench::sim

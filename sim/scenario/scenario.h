@@ -1,0 +1,148 @@
+// Scenario files: what a sequence contains (people and their motion, props, room, light,
+// cameras and sensors, frame count and rate, seed). The schema is documented in
+// scenarios/README.md; LoadScenario checks every key and value and names the file, line and
+// key of anything wrong.
+//
+// Units as typed by a person: metres (keys end in _m), degrees (_deg), seconds (_s). Internally
+// the world converts to radians.
+#pragma once
+
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "algorithms/common/anthropometry.h"
+#include "algorithms/common/camera.h"
+
+namespace posebench::sim {
+
+/// One piece of a person's motion: a procedural clip or a BVH file.
+struct MotionSpec {
+  std::string clip;                  ///< clip name (see `posebench list clips`); empty for BVH
+  std::string bvh_path;              ///< resolved path of a BVH file; empty for a clip
+  double duration_s = 0.0;           ///< 0 = the clip's default
+  double speed_mps = 0.0;            ///< walking speed; 0 = the clip's default
+  double angle_deg = 0.0;            ///< clip-specific angle (turn, bend), 0 = default
+  std::string side;                  ///< "left", "right", "both" or empty (clip default)
+  std::vector<Eigen::Vector2d> path_xz_m;  ///< floor path for walking clips, placement frame
+  double hold_s = 0.0;               ///< hold time per step (head_turn, turn_in_place)
+  int first_frame = 0;               ///< BVH frame range
+  int last_frame = -1;               ///< -1 = to the end
+  int line = 0;                      ///< line in the scenario file, for messages
+};
+
+struct PersonSpec {
+  std::string preset = "default";   ///< an avatar preset (`posebench list presets`)
+  common::Anthropometry body;        ///< the preset's, with the file's overrides applied
+  bool body_overridden = false;
+  double start_x_m = 0.0;            ///< placement on the floor (world x, z) and heading
+  double start_z_m = 0.0;
+  double start_yaw_deg = 0.0;        ///< 0 = facing world +Z
+  std::vector<MotionSpec> motion;    ///< played in sequence; empty = stand
+  int line = 0;
+};
+
+struct PropSpec {
+  std::string kind;                  ///< `posebench list props`
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  ///< footprint centre on the floor
+  double yaw_deg = 0.0;              ///< about world +Y
+  std::map<std::string, double> params;   ///< kind-specific numbers (sizes, door angle)
+  std::optional<Eigen::Vector3d> color_rgb;  ///< sRGB 0..1
+  /// Door angle over time for an articulated prop: (time_s, angle_deg) keys, linear.
+  std::vector<std::pair<double, double>> door_keys_deg;
+  int line = 0;
+};
+
+struct RoomSpec {
+  bool floor = true;
+  bool walls = true;
+  bool clutter = true;
+  Eigen::Vector3d size_m = Eigen::Vector3d(8.0, 3.0, 8.0);  ///< x, y (height), z
+};
+
+/// A scripted illumination change: from time_s, over ramp_s, scale the lights linearly.
+struct LightChange {
+  double time_s = 0.0;
+  double ramp_s = 0.0;
+  double ambient_scale = 1.0;
+  double directional_scale = 1.0;
+};
+
+struct LightSpec {
+  Eigen::Vector3d ambient_rgb = Eigen::Vector3d(0.38, 0.38, 0.38);
+  Eigen::Vector3d directional_rgb = Eigen::Vector3d(0.72, 0.72, 0.68);
+  Eigen::Vector3d direction_to_light = Eigen::Vector3d(0.4, 1.0, 0.6);  ///< world, any length
+  bool shadows = true;
+  std::vector<LightChange> changes;
+};
+
+enum class RigKind { kStatic, kRobot, kTiltingHead };
+
+struct SensorSpec {
+  bool depth = true;            ///< produce a depth image (pinhole cameras only)
+  bool depth_noise = true;      ///< structured-light noise; false = exact depth
+  bool rgb_noise = true;        ///< sensor noise on the colour image
+  double exposure_gain = 1.0;   ///< multiplies linear intensity
+};
+
+struct CameraSpec {
+  std::string name = "camera";
+  common::CameraModel model = common::PinholeCamera::KinectV1();
+  RigKind rig = RigKind::kStatic;
+  // kStatic: camera centre and the point it looks at (world); up is world +Y.
+  Eigen::Vector3d position_m = Eigen::Vector3d(0.0, 1.2, 3.0);
+  Eigen::Vector3d look_at_m = Eigen::Vector3d(0.0, 1.0, 0.0);
+  // kRobot and kTiltingHead: the robot's base on the floor, heading and the camera height.
+  Eigen::Vector2d robot_xz_m = Eigen::Vector2d(0.0, 3.0);
+  double robot_yaw_deg = 180.0;     ///< 180 = the robot faces world -Z (towards the origin)
+  double height_m = 1.2;            ///< camera centre (robot) or tilt axis (tilting head)
+  double pitch_deg = 0.0;           ///< kRobot: fixed downward pitch (+ = down)
+  // kTiltingHead: the camera sits at axis_to_camera_m from the tilt axis (in the head frame:
+  // x right, y down, z forward) and the head pitches about its x axis through the listed angles,
+  // each held for tilt_hold_s, cycling (paper 003's discrete tilt angles; + = down).
+  Eigen::Vector3d axis_to_camera_m = Eigen::Vector3d(0.0, -0.05, 0.08);
+  std::vector<double> tilt_deg = {0.0};
+  double tilt_hold_s = 1.0;
+  SensorSpec sensor;
+  int line = 0;
+};
+
+struct Scenario {
+  std::string name;            ///< defaults to the file's stem
+  std::string description;
+  std::string source_path;     ///< the file it was read from
+  double fps = 15.0;
+  int frames = 60;
+  std::uint64_t seed = 1;
+  RoomSpec room;
+  LightSpec light;
+  std::vector<PersonSpec> people;
+  std::vector<PropSpec> props;
+  std::vector<CameraSpec> cameras;
+
+  double TimeS(int frame) const { return frame / fps; }
+};
+
+/// A list of scenarios run together (scenarios/*.yaml with a `suite:` key).
+struct Suite {
+  std::string name;
+  std::string source_path;
+  std::vector<std::string> scenario_paths;  ///< resolved
+};
+
+/// Directories searched, in order, for relative asset and BVH paths: the scenario file's own
+/// folder, then the repository's shared data (../shared/data/mocap), then $POSEBENCH_DATA.
+std::vector<std::string> DataSearchPath(const std::string& scenario_path);
+
+bool LoadScenario(const std::string& path, Scenario* out, std::string* error);
+/// Parses YAML text as if read from `path` (for tests and generated scenarios).
+bool ParseScenario(const std::string& text, const std::string& path, Scenario* out,
+                   std::string* error);
+bool IsSuiteFile(const std::string& path);
+bool LoadSuite(const std::string& path, Suite* out, std::string* error);
+
+}  // namespace posebench::sim

@@ -1,0 +1,144 @@
+#include "sim/scenario/scenario.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "sim/scenario/rig.h"
+
+namespace posebench::sim {
+namespace {
+
+std::string ParseError(const std::string& yaml) {
+  Scenario s;
+  std::string error;
+  EXPECT_FALSE(ParseScenario(yaml, "test.yaml", &s, &error)) << yaml;
+  return error;
+}
+
+TEST(ScenarioTest, ParsesAFullScenario) {
+  const std::string yaml = R"(
+name: wave
+fps: 15
+frames: 30
+seed: 7
+light:
+  shadows: true
+  changes: [{time_s: 1.0, ramp_s: 0.5, ambient_scale: 0.5}]
+people:
+  - preset: default
+    body: {height_m: 1.80, width_factor: 1.1, segments_m: {forearm: 0.27}}
+    start: {x_m: 0.5, z_m: -0.2, yaw_deg: 30}
+    motion:
+      - {clip: wave, side: right, duration_s: 2}
+      - {clip: walk_line, speed_mps: 1.2, path_xz_m: [[0, 0], [2, 0]]}
+props:
+  - {kind: chair, position_m: [1, 0, 0], yaw_deg: 90, door_deg: [[0, 0], [1, 45]]}
+cameras:
+  - {name: kinect, model: kinect_v1, position_m: [0, 1.2, 3], look_at_m: [0, 1, 0]}
+  - {name: fish, model: fisheye, width_px: 640, height_px: 480, fov_deg: 185, rig: tilting_head,
+     robot_xz_m: [0, 2.5], robot_yaw_deg: 180, height_m: 1.3, tilt_deg: [0, 15, 30], tilt_hold_s: 0.5}
+)";
+  Scenario s;
+  std::string error;
+  ASSERT_TRUE(ParseScenario(yaml, "dir/wave.yaml", &s, &error)) << error;
+  EXPECT_EQ(s.name, "wave");
+  EXPECT_EQ(s.frames, 30);
+  EXPECT_EQ(s.seed, 7u);
+  ASSERT_EQ(s.people.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.people[0].body.height_m, 1.80);
+  EXPECT_DOUBLE_EQ(s.people[0].body.overrides_m.at("forearm"), 0.27);
+  ASSERT_EQ(s.people[0].motion.size(), 2u);
+  EXPECT_EQ(s.people[0].motion[1].path_xz_m.size(), 2u);
+  ASSERT_EQ(s.cameras.size(), 2u);
+  EXPECT_TRUE(std::holds_alternative<common::FisheyeCamera>(s.cameras[1].model));
+  EXPECT_FALSE(s.cameras[1].sensor.depth);  // fish-eye cameras give colour only
+  EXPECT_NEAR(TiltAt(s.cameras[1], 0.6), 15.0 * 3.14159265358979 / 180.0, 1e-12);
+  EXPECT_NEAR(TiltAt(s.cameras[1], 1.6), 0.0, 1e-12);  // cycles
+}
+
+TEST(ScenarioTest, UnknownKeyNamesFileLineKeyAndTheValidOnes) {
+  const std::string e = ParseError("fps: 15\nframez: 10\n");
+  EXPECT_NE(e.find("test.yaml:2"), std::string::npos) << e;
+  EXPECT_NE(e.find("'framez'"), std::string::npos) << e;
+  EXPECT_NE(e.find("frames"), std::string::npos) << e;
+}
+
+TEST(ScenarioTest, OutOfRangeAndWrongTypesAreNamed) {
+  EXPECT_NE(ParseError("fps: 0\n").find("scenario.fps"), std::string::npos);
+  EXPECT_NE(ParseError("frames: ten\n").find("expected an integer"), std::string::npos);
+  const std::string cam = ParseError("cameras:\n  - {model: webcam}\n");
+  EXPECT_NE(cam.find("kinect_v1, pinhole, fisheye"), std::string::npos) << cam;
+  const std::string motion = ParseError("people:\n  - motion:\n      - {duration_s: 2}\n");
+  EXPECT_NE(motion.find("exactly one of 'clip' or 'bvh'"), std::string::npos) << motion;
+  EXPECT_NE(motion.find("test.yaml:3"), std::string::npos) << motion;
+  EXPECT_NE(ParseError("people:\n  - body: {segments_m: {shin: 0.4}}\n").find("'shin'"),
+            std::string::npos);
+  EXPECT_NE(ParseError("cameras: [{name: a}, {name: a}]\n").find("used twice"), std::string::npos);
+}
+
+TEST(ScenarioTest, MissingBvhFileNamesTheFileAndWhereItLooked) {
+  const std::string e = ParseError("people:\n  - motion: [{bvh: no_such_file.bvh}]\n");
+  EXPECT_NE(e.find("no_such_file.bvh"), std::string::npos) << e;
+  EXPECT_NE(e.find("searched"), std::string::npos) << e;
+}
+
+TEST(ScenarioTest, YamlSyntaxErrorHasALine) {
+  const std::string e = ParseError("fps: 15\npeople: [\n");
+  EXPECT_NE(e.find("YAML syntax error"), std::string::npos) << e;
+  EXPECT_NE(e.find("test.yaml:"), std::string::npos) << e;
+}
+
+TEST(ScenarioTest, MissingFileIsNamed) {
+  Scenario s;
+  std::string error;
+  EXPECT_FALSE(LoadScenario("/nonexistent/x.yaml", &s, &error));
+  EXPECT_NE(error.find("/nonexistent/x.yaml"), std::string::npos);
+}
+
+TEST(RigTest, LookAtUsesOpenCvAxes) {
+  const Eigen::Isometry3d T = LookAt({0, 1, 3}, {0, 1, 0});
+  // Looking along world -Z: camera x is world +X, camera y (down) is world -Y.
+  EXPECT_LT((T.linear().col(2) - Eigen::Vector3d(0, 0, -1)).norm(), 1e-12);
+  EXPECT_LT((T.linear().col(0) - Eigen::Vector3d(1, 0, 0)).norm(), 1e-12);
+  EXPECT_LT((T.linear().col(1) - Eigen::Vector3d(0, -1, 0)).norm(), 1e-12);
+}
+
+TEST(RigTest, TiltingHeadPitchesDownAboutAnOffsetAxis) {
+  CameraSpec c;
+  c.rig = RigKind::kTiltingHead;
+  c.robot_xz_m = {0, 0};
+  c.robot_yaw_deg = 0;
+  c.height_m = 1.0;
+  c.axis_to_camera_m = {0, 0, 0.1};
+  c.tilt_deg = {30};
+  const Eigen::Isometry3d T = CameraPoseAt(c, 0.0);
+  // The optical axis points forward (+Z) and 30 degrees down.
+  const Eigen::Vector3d z = T.linear().col(2);
+  EXPECT_NEAR(z.y(), -0.5, 1e-12);
+  EXPECT_GT(z.z(), 0.8);
+  // The camera centre moved on a circle of radius 0.1 about the axis.
+  EXPECT_NEAR((T.translation() - Eigen::Vector3d(0, 1.0, 0)).norm(), 0.1, 1e-12);
+  EXPECT_NEAR(T.translation().y(), 1.0 - 0.05, 1e-12);
+}
+
+TEST(SuiteTest, LoadsAndChecksScenarioFiles) {
+  const auto dir = std::filesystem::temp_directory_path() / "posebench_suite_test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "a.yaml") << "frames: 2\n";
+  std::ofstream(dir / "suite.yaml") << "suite: s\nscenarios: [a.yaml]\n";
+  std::ofstream(dir / "bad.yaml") << "suite: s\nscenarios: [a.yaml, missing.yaml]\n";
+  Suite s;
+  std::string error;
+  EXPECT_TRUE(IsSuiteFile((dir / "suite.yaml").string()));
+  EXPECT_FALSE(IsSuiteFile((dir / "a.yaml").string()));
+  ASSERT_TRUE(LoadSuite((dir / "suite.yaml").string(), &s, &error)) << error;
+  EXPECT_EQ(s.scenario_paths.size(), 1u);
+  EXPECT_FALSE(LoadSuite((dir / "bad.yaml").string(), &s, &error));
+  EXPECT_NE(error.find("missing.yaml"), std::string::npos);
+  EXPECT_NE(error.find("bad.yaml:2"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace posebench::sim
