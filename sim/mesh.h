@@ -38,4 +38,13 @@ struct Mesh {
   bool IsValid(std::string* error) const;
 };
 
+/// Edge-manifold check: every undirected edge is used by exactly two triangles, once in each
+/// direction (which also proves consistent orientation). Degenerate triangles fail it; on
+/// false, *error names the offending edge or triangle.
+bool IsClosedManifold(const Mesh& mesh, std::string* error);
+
+/// Signed volume enclosed by the mesh, m^3: the sum over triangles of a . (b x c) / 6, positive
+/// for a closed surface wound counter-clockwise seen from outside.
+double SignedVolume(const Mesh& mesh);
+
 }  // namespace posebench::sim

@@ -1,0 +1,241 @@
+#include "bench/commands.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "bench/args.h"
+#include "bench/progress.h"
+#include "bench/version.h"
+#include "sim/avatar/avatar_preset.h"
+#include "sim/motion/clips.h"
+#include "sim/scenario/scenario.h"
+#include "sim/scene/props.h"
+#include "sim/sequence/sequence_writer.h"
+#include "sim/world.h"
+
+namespace posebench::bench {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kMainHelp = R"(posebench: a deterministic test bench for human-pose estimators.
+
+An off-screen OpenGL renderer animates an H-anim avatar in a small scene and produces RGB,
+depth and fish-eye frames with exact joint ground truth.
+
+usage: posebench <command> [options]
+
+commands:
+  render SCENARIO|SUITE --out DIR   render a scenario, or every scenario of a suite, to
+                                    sequence folders (images, depth, labels, ground truth,
+                                    calibration, movie, contact sheet)
+  list presets|clips|props          the names a scenario file may use
+  version                           posebench's version and the renderer it starts
+  help [COMMAND]                    this text, or a command's options
+
+Scenario files are YAML; their schema is documented in scenarios/README.md.
+)";
+
+constexpr const char* kRenderHelp = R"(usage: posebench render SCENARIO|SUITE --out DIR [options]
+
+Renders every frame of the scenario (or of each scenario in a suite, into DIR/<name>) and
+writes a sequence folder. The folder appears only when complete: it is written to DIR.tmp-PID
+and renamed at the end.
+
+options:
+  --out DIR           where the sequence goes (required)
+  --overwrite         replace DIR if it exists
+  --frames N          render at most N frames of each scenario
+  --backend NAME      auto (default: EGL, then OSMesa), egl or osmesa; POSEBENCH_GL sets the
+                      default too
+  --no-shadows        switch shadows off
+  --no-movie          skip movie.avi
+  --no-ground-truth   write only what a sensor gives (no labels, truth, or skeleton overlay)
+  --movie-size WxH    movie frame size (default 320x240, as paper 004's Poser movies)
+  --quiet             no progress bar
+)";
+
+constexpr const char* kListHelp = R"(usage: posebench list presets|clips|props
+)";
+
+int Usage(const std::string& message, const char* help) {
+  std::fprintf(stderr, "posebench: %s\n\n%s", message.c_str(), help);
+  return 2;
+}
+
+bool ParseSize(const std::string& s, cv::Size* out) {
+  int w = 0, h = 0;
+  char x = 0;
+  if (std::sscanf(s.c_str(), "%d%c%d", &w, &x, &h) != 3 || (x != 'x' && x != 'X')) return false;
+  *out = cv::Size(w, h);
+  return w > 0 && h > 0;
+}
+
+int RenderOne(const std::string& scenario_path, const std::string& out_dir, const Args& args,
+              const sim::WorldOptions& world_options, const sim::SequenceWriterOptions& base) {
+  sim::Scenario scenario;
+  std::string error;
+  if (!sim::LoadScenario(scenario_path, &scenario, &error)) {
+    std::fprintf(stderr, "posebench render: %s\n", error.c_str());
+    return 2;
+  }
+  auto world = sim::World::Create(scenario, world_options, &error);
+  if (!world) {
+    std::fprintf(stderr, "posebench render: %s\n", error.c_str());
+    return 2;
+  }
+  sim::SequenceWriterOptions wo = base;
+  wo.renderer_description = world->RendererDescription();
+  const int frames = world->NumFrames();
+  scenario.frames = frames;
+  auto writer = sim::SequenceWriter::Open(out_dir, scenario, wo, &error);
+  if (!writer) {
+    std::fprintf(stderr, "posebench render: %s\n", error.c_str());
+    return 2;
+  }
+  ProgressBar bar("render " + scenario.name, frames, !args.Flag("quiet"));
+  sim::WorldFrame frame;
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < frames; ++i) {
+    world->RenderFrame(i, &frame);
+    if (!writer->Write(frame, &error)) {
+      bar.Finish();
+      std::fprintf(stderr, "posebench render: %s\n", error.c_str());
+      return 1;
+    }
+    bar.Update(i + 1);
+  }
+  bar.Finish();
+  if (!writer->Finish(&error)) {
+    std::fprintf(stderr, "posebench render: %s\n", error.c_str());
+    return 1;
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("%s: %d frames, %zu camera(s), %.1f frames/s (render + write, 1 process)\n  -> %s\n  sha256 %s\n",
+              scenario.name.c_str(), frames, scenario.cameras.size(), frames / std::max(seconds, 1e-9),
+              out_dir.c_str(), writer->sequence_hash().c_str());
+  return 0;
+}
+
+int Render(const std::vector<std::string>& argv) {
+  Args args(argv, {"overwrite", "no-movie", "no-ground-truth", "no-shadows", "quiet", "help"},
+            {"out", "frames", "backend", "movie-size"});
+  if (!args.ok()) return Usage(args.error(), kRenderHelp);
+  if (args.Flag("help")) {
+    std::fputs(kRenderHelp, stdout);
+    return 0;
+  }
+  if (args.positional().size() != 1) return Usage("render takes one SCENARIO or SUITE file", kRenderHelp);
+  const auto out = args.Option("out");
+  if (!out) return Usage("render needs --out DIR", kRenderHelp);
+
+  sim::WorldOptions world_options;
+  if (const auto f = args.Option("frames")) {
+    try {
+      world_options.max_frames = std::stoi(*f);
+    } catch (...) {
+      return Usage("--frames expects a positive integer, got '" + *f + "'", kRenderHelp);
+    }
+    if (world_options.max_frames <= 0) return Usage("--frames expects a positive integer", kRenderHelp);
+  }
+  if (const auto b = args.Option("backend")) {
+    const auto backend = sim::GlBackendFromName(*b);
+    if (!backend) return Usage("--backend expects auto, egl or osmesa, got '" + *b + "'", kRenderHelp);
+    world_options.renderer.backend = *backend;
+  }
+  world_options.renderer.shadows = !args.Flag("no-shadows");
+  sim::SequenceWriterOptions wo;
+  wo.overwrite = args.Flag("overwrite");
+  wo.movie = !args.Flag("no-movie");
+  wo.ground_truth = !args.Flag("no-ground-truth");
+  wo.producer = VersionString();
+  if (const auto s = args.Option("movie-size")) {
+    if (!ParseSize(*s, &wo.movie_size)) return Usage("--movie-size expects WxH, got '" + *s + "'", kRenderHelp);
+  }
+  const std::string& input = args.positional().front();
+  if (!fs::exists(input)) {
+    std::fprintf(stderr, "posebench render: %s: no such file\n", input.c_str());
+    return 2;
+  }
+  if (!sim::IsSuiteFile(input)) return RenderOne(input, *out, args, world_options, wo);
+
+  sim::Suite suite;
+  std::string error;
+  if (!sim::LoadSuite(input, &suite, &error)) {
+    std::fprintf(stderr, "posebench render: %s\n", error.c_str());
+    return 2;
+  }
+  // Check every scenario before rendering any, so a typo in the last one fails in a second.
+  for (const auto& path : suite.scenario_paths) {
+    sim::Scenario s;
+    if (!sim::LoadScenario(path, &s, &error)) {
+      std::fprintf(stderr, "posebench render: %s\n", error.c_str());
+      return 2;
+    }
+  }
+  for (const auto& path : suite.scenario_paths) {
+    sim::Scenario s;
+    sim::LoadScenario(path, &s, &error);
+    const int rc = RenderOne(path, (fs::path(*out) / s.name).string(), args, world_options, wo);
+    if (rc != 0) return rc;
+  }
+  return 0;
+}
+
+int List(const std::vector<std::string>& argv) {
+  if (argv.size() != 1) return Usage("list takes one of presets, clips, props", kListHelp);
+  if (argv[0] == "presets") {
+    for (const auto& p : sim::AvatarPresets()) {
+      std::printf("%-16s height %.2f m, width factor %.2f\n", p.name.c_str(), p.body.height_m,
+                  p.body.width_factor);
+    }
+  } else if (argv[0] == "clips") {
+    for (const auto& c : sim::ClipNames()) std::printf("%s\n", c.c_str());
+  } else if (argv[0] == "props") {
+    for (const auto& k : sim::PropKinds()) std::printf("%s\n", k.c_str());
+  } else {
+    return Usage("list: unknown list '" + argv[0] + "'", kListHelp);
+  }
+  return 0;
+}
+
+int Version() {
+  std::printf("%s\n", VersionString().c_str());
+  std::string error;
+  auto r = sim::Renderer::Create(sim::RendererOptions{}, &error);
+  if (r) {
+    std::printf("renderer: %s\n", r->Description().c_str());
+  } else {
+    std::printf("renderer: unavailable: %s\n", error.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int RunCommandLine(const std::vector<std::string>& args) {
+  if (args.empty()) {
+    std::fputs(kMainHelp, stderr);
+    return 2;
+  }
+  const std::string& cmd = args.front();
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  if (cmd == "help" || cmd == "--help" || cmd == "-h") {
+    if (!rest.empty() && rest[0] == "render") {
+      std::fputs(kRenderHelp, stdout);
+    } else if (!rest.empty() && rest[0] == "list") {
+      std::fputs(kListHelp, stdout);
+    } else {
+      std::fputs(kMainHelp, stdout);
+    }
+    return 0;
+  }
+  if (cmd == "render") return Render(rest);
+  if (cmd == "list") return List(rest);
+  if (cmd == "version" || cmd == "--version") return Version();
+  return Usage("unknown command '" + cmd + "'", kMainHelp);
+}
+
+}  // namespace posebench::bench

@@ -1,0 +1,163 @@
+#include "sim/ground_truth.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "algorithms/common/rotation.h"
+
+namespace posebench::sim {
+
+using common::Index;
+using common::Joint;
+
+const char* PostureName(Posture posture) {
+  switch (posture) {
+    case Posture::kStanding: return "standing";
+    case Posture::kSitting: return "sitting";
+    case Posture::kLying: return "lying";
+  }
+  return "unknown";
+}
+
+double HeadingRad(const Eigen::Vector3d& d) { return std::atan2(d.x(), d.z()); }
+
+double YawRelativeToCamera(double forward_yaw, const Eigen::Vector3d& position,
+                           const Eigen::Vector3d& camera_center) {
+  const double to_camera = HeadingRad(camera_center - position);
+  // Heading grows towards +X, which is clockwise seen from above (+Y); a turn to the person's
+  // own left is counter-clockwise, so the relative yaw is to_camera - forward.
+  return common::WrapAngle(to_camera - forward_yaw);
+}
+
+PersonTruth MakePersonTruth(int person_id, const common::BodyPose& pose,
+                            const common::SkeletonState& state, double standing_root_height_m) {
+  PersonTruth t;
+  t.person_id = person_id;
+  t.pose = pose;
+  for (int j = 0; j < common::kNumJoints; ++j) t.joints_world_m[j] = state.T_world_joint[j].translation();
+  t.end_sites_world_m = state.end_site_world_m;
+  t.torso_yaw_world_rad = common::TorsoYawWorld(state);
+  t.head_yaw_world_rad =
+      HeadingRad(state.T_world_joint[Index(Joint::kSkullbase)].linear() * Eigen::Vector3d::UnitZ());
+  const Eigen::Vector3d root = state.Position(Joint::kHumanoidRoot);
+  t.floor_xz_m = Eigen::Vector2d(root.x(), root.z());
+  // Posture from geometry, so that it holds for BVH motion too: lying when the trunk is far
+  // from vertical and the pelvis low; sitting when the pelvis is well below standing height.
+  const Eigen::Vector3d trunk = (state.Position(Joint::kVc7) - root).normalized();
+  const double tilt = std::acos(std::clamp(trunk.y(), -1.0, 1.0));
+  const double height = root.y();
+  if (tilt > common::DegToRad(55) && height < 0.5 * standing_root_height_m) {
+    t.posture = Posture::kLying;
+  } else if (height < 0.8 * standing_root_height_m) {
+    t.posture = Posture::kSitting;
+  } else {
+    t.posture = Posture::kStanding;
+  }
+  return t;
+}
+
+namespace {
+
+cv::Rect LabelBox(const cv::Mat& part_id, const cv::Mat& person_id, std::uint8_t part,
+                  std::uint8_t person, const cv::Rect& search) {
+  int x0 = INT32_MAX, y0 = INT32_MAX, x1 = -1, y1 = -1;
+  for (int y = search.y; y < search.y + search.height; ++y) {
+    const std::uint8_t* pp = part_id.ptr<std::uint8_t>(y);
+    const std::uint8_t* pi = person_id.ptr<std::uint8_t>(y);
+    for (int x = search.x; x < search.x + search.width; ++x) {
+      if (pp[x] == part && pi[x] == person) {
+        x0 = std::min(x0, x);
+        y0 = std::min(y0, y);
+        x1 = std::max(x1, x);
+        y1 = std::max(y1, y);
+      }
+    }
+  }
+  if (x1 < 0) return {};
+  return {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+}
+
+}  // namespace
+
+PersonView MakePersonView(const PersonTruth& truth, const common::SkeletonState& state,
+                          const common::CameraModel& camera,
+                          const Eigen::Isometry3d& T_world_camera, const cv::Mat& depth_m,
+                          const cv::Mat& part_id, const cv::Mat& person_id) {
+  PersonView v;
+  const Eigen::Isometry3d T_camera_world = T_world_camera.inverse();
+  const int w = common::Width(camera), h = common::Height(camera);
+  const bool fisheye = std::holds_alternative<common::FisheyeCamera>(camera);
+  for (int j = 0; j < common::kNumJoints; ++j) {
+    const Eigen::Vector3d pc = T_camera_world * truth.joints_world_m[j];
+    v.joints_camera_m[j] = pc;
+    v.joints_px[j] = Eigen::Vector2d(-1, -1);
+    const auto uv = common::Project(camera, pc);
+    if (!uv) continue;
+    const int px = static_cast<int>(std::lround(uv->x()));
+    const int py = static_cast<int>(std::lround(uv->y()));
+    if (px < 0 || py < 0 || px >= w || py >= h) continue;
+    v.joints_px[j] = *uv;
+    v.in_view[j] = true;
+    if (depth_m.empty()) continue;
+    const float d = depth_m.at<float>(py, px);
+    if (!fisheye) {
+      v.visible[j] = d == 0.0f || d >= pc.z() - kOcclusionToleranceM;
+    } else {
+      // Fish-eye depth is z along the optical axis; compare distances along the ray.
+      const double cos_axis = pc.z() / pc.norm();
+      if (std::abs(cos_axis) < 0.05) {
+        v.visible[j] = person_id.at<std::uint8_t>(py, px) == truth.person_id;
+      } else {
+        const double surface = d / cos_axis;
+        v.visible[j] = d == 0.0f || surface >= pc.norm() - kOcclusionToleranceM;
+      }
+    }
+  }
+  const Eigen::Vector3d cam = T_world_camera.translation();
+  const Eigen::Vector3d root = truth.joints_world_m[Index(Joint::kHumanoidRoot)];
+  v.torso_yaw_rad = YawRelativeToCamera(truth.torso_yaw_world_rad, root, cam);
+  const Eigen::Vector3d head = truth.joints_world_m[Index(Joint::kSkullbase)];
+  v.head_yaw_rad = YawRelativeToCamera(truth.head_yaw_world_rad, head, cam);
+
+  if (part_id.empty() || person_id.empty()) return v;
+  const auto id = static_cast<std::uint8_t>(truth.person_id);
+  const cv::Rect all(0, 0, w, h);
+  v.mask_pixels = cv::countNonZero(person_id == id);
+  v.left_hand_box = LabelBox(part_id, person_id, Index(common::Segment::kLHand), id, all);
+  v.right_hand_box = LabelBox(part_id, person_id, Index(common::Segment::kRHand), id, all);
+  // Face: the head pixels, kept only when the face is towards the camera (within 90 degrees)
+  // and restricted to the projected front half of the head.
+  const Eigen::Isometry3d& T_head = state.T_world_joint[Index(Joint::kSkullbase)];
+  const Eigen::Vector3d forward = T_head.linear() * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d to_cam = (cam - T_head.translation()).normalized();
+  if (forward.dot(to_cam) > 0.0) {
+    const cv::Rect head_box = LabelBox(part_id, person_id, Index(common::Segment::kHead), id, all);
+    if (head_box.area() > 0) {
+      // Chin to brow along the head's own up axis bounds the face vertically.
+      const Eigen::Vector3d top = truth.end_sites_world_m[Index(common::EndSite::kSkullTop)];
+      const double head_h = (top - T_head.translation()).norm();
+      const Eigen::Vector3d up = T_head.linear() * Eigen::Vector3d::UnitY();
+      const Eigen::Vector3d left = T_head.linear() * Eigen::Vector3d::UnitX();
+      // The face surface lies about half a head height in front of the skull base.
+      const Eigen::Vector3d front = T_head.translation() + forward * (0.45 * head_h);
+      int x0 = INT32_MAX, y0 = INT32_MAX, x1 = INT32_MIN, y1 = INT32_MIN;
+      bool any = false;
+      for (double a : {-0.35, 0.75}) {
+        for (double b : {-0.55, 0.55}) {
+          const Eigen::Vector3d p = front + up * (a * head_h) + left * (b * head_h);
+          const auto uv = common::Project(camera, T_camera_world * p);
+          if (!uv) continue;
+          any = true;
+          x0 = std::min(x0, static_cast<int>(std::floor(uv->x())));
+          y0 = std::min(y0, static_cast<int>(std::floor(uv->y())));
+          x1 = std::max(x1, static_cast<int>(std::ceil(uv->x())));
+          y1 = std::max(y1, static_cast<int>(std::ceil(uv->y())));
+        }
+      }
+      if (any) v.face_box = cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1) & head_box;
+    }
+  }
+  return v;
+}
+
+}  // namespace posebench::sim

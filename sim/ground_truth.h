@@ -1,0 +1,77 @@
+// Exact ground truth for one person in one frame, and its view from each camera.
+//
+// Everything here comes from the simulator's own state (the pose that drove the skinning and
+// the rendered depth and labels); only the harness may read it, never an estimator.
+//
+// Yaw angles are about world +Y, radians, wrapped to (-pi, pi]. A yaw "relative to the camera"
+// is 0 when the body part faces the camera (its forward direction, projected on the floor,
+// points at the camera centre) and grows as the person turns to their own left
+// (counter-clockwise seen from above).
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+
+#include "algorithms/common/camera.h"
+#include "algorithms/common/skeleton.h"
+
+namespace posebench::sim {
+
+enum class Posture { kStanding, kSitting, kLying };
+const char* PostureName(Posture posture);
+
+/// What a camera saw of one person.
+struct PersonView {
+  std::array<Eigen::Vector3d, common::kNumJoints> joints_camera_m;  ///< OpenCV camera frame
+  std::array<Eigen::Vector2d, common::kNumJoints> joints_px;        ///< valid where in_view
+  std::array<bool, common::kNumJoints> in_view{};   ///< projects inside the image
+  /// In view and not hidden: the rendered surface at the joint's pixel is no more than
+  /// kOcclusionToleranceM in front of the joint (the joint lies inside its own limb).
+  std::array<bool, common::kNumJoints> visible{};
+  double torso_yaw_rad = 0.0;  ///< relative to this camera
+  double head_yaw_rad = 0.0;   ///< relative to this camera
+  cv::Rect face_box;           ///< projected face region when the face is towards the camera
+  cv::Rect left_hand_box;      ///< bounding box of the visible hand pixels (empty if none)
+  cv::Rect right_hand_box;
+  int mask_pixels = 0;         ///< pixels labelled with this person's id
+};
+
+/// Half the depth of a torso: how far in front of a joint its own surface may be.
+inline constexpr double kOcclusionToleranceM = 0.15;
+
+struct PersonTruth {
+  int person_id = 0;
+  common::BodyPose pose;  ///< root pose and every DOF (the 16 articulated ones first)
+  std::array<Eigen::Vector3d, common::kNumJoints> joints_world_m;
+  std::array<Eigen::Vector3d, common::kNumEndSites> end_sites_world_m;
+  double torso_yaw_world_rad = 0.0;  ///< vc7 forward, 0 = facing world +Z, + towards +X
+  double head_yaw_world_rad = 0.0;   ///< skullbase forward
+  Eigen::Vector2d floor_xz_m = Eigen::Vector2d::Zero();  ///< humanoid_root over the floor
+  Posture posture = Posture::kStanding;
+  std::vector<PersonView> views;  ///< one per camera, in scenario order
+};
+
+/// Body-only quantities (no camera): joints, yaws, floor position, posture.
+/// standing_root_height_m is humanoid_root's height in the zero pose (posture thresholds).
+PersonTruth MakePersonTruth(int person_id, const common::BodyPose& pose,
+                            const common::SkeletonState& state, double standing_root_height_m);
+
+/// Heading of a world direction about +Y (0 = +Z, + towards +X).
+double HeadingRad(const Eigen::Vector3d& direction_world);
+
+/// The yaw of a forward direction relative to the direction from `position` to the camera.
+double YawRelativeToCamera(double forward_yaw_world_rad, const Eigen::Vector3d& position_world,
+                           const Eigen::Vector3d& camera_center_world);
+
+/// The view of one person from one camera, using that camera's rendered depth (CV_32F metres,
+/// z along the optical axis), part labels (CV_8U, common::Segment) and person ids (CV_8U).
+PersonView MakePersonView(const PersonTruth& truth, const common::SkeletonState& state,
+                          const common::CameraModel& camera,
+                          const Eigen::Isometry3d& T_world_camera, const cv::Mat& depth_m,
+                          const cv::Mat& part_id, const cv::Mat& person_id);
+
+}  // namespace posebench::sim

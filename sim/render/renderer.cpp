@@ -1,0 +1,851 @@
+#include "sim/render/renderer.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <utility>
+
+#include <opencv2/imgproc.hpp>
+
+#include "sim/render/camera_lut.h"
+#include "sim/render/gl_api.h"
+#include "sim/render/gl_context.h"
+#include "sim/render/shaders.h"
+
+namespace posebench::sim {
+
+const char* GlBackendName(GlBackend backend) {
+  switch (backend) {
+    case GlBackend::kAuto: return "auto";
+    case GlBackend::kEgl: return "egl";
+    case GlBackend::kOsMesa: return "osmesa";
+  }
+  return "unknown";
+}
+
+std::optional<GlBackend> GlBackendFromName(std::string_view name) {
+  if (name == "auto") return GlBackend::kAuto;
+  if (name == "egl") return GlBackend::kEgl;
+  if (name == "osmesa") return GlBackend::kOsMesa;
+  return std::nullopt;
+}
+
+bool RendererOptions::IsValid(std::string* error) const {
+  auto fail = [&](const char* m) {
+    if (error) *error = m;
+    return false;
+  };
+  if (backend != GlBackend::kAuto && backend != GlBackend::kEgl && backend != GlBackend::kOsMesa) {
+    return fail("backend must be auto, egl or osmesa");
+  }
+  if (shadows && (shadow_map_size_px < 16 || shadow_map_size_px > 8192)) {
+    return fail("shadow_map_size_px must be between 16 and 8192");
+  }
+  if (!std::isfinite(near_m) || !(near_m > 0.0)) return fail("near_m must be positive");
+  if (!std::isfinite(far_m) || !(far_m > near_m)) return fail("far_m must be larger than near_m");
+  if (cube_face_px != 0 && (cube_face_px < 8 || cube_face_px > 8192)) {
+    return fail("cube_face_px must be 0 (automatic) or between 8 and 8192");
+  }
+  return true;
+}
+
+Renderer::~Renderer() = default;
+
+namespace {
+
+using render::CameraLut;
+using render::GlApi;
+using render::GlContext;
+using render::PinholeView;
+
+// Interleaved static vertex; rigid meshes carry joint 0 with weight 1 so one layout serves all.
+struct Vertex {
+  float position[3];
+  float normal[3];
+  float color[3];
+  float uv[2];
+  float weights[4];
+  std::uint8_t joints[4];
+  std::uint8_t part;
+  std::uint8_t pad[3];
+};
+static_assert(sizeof(Vertex) == 68, "vertex layout is shared with the VAO setup");
+
+// Owns one GL object name; the deleter runs with the owning renderer's context current (the
+// renderer makes it current in its destructor, and its context outlives these members).
+class GlName {
+ public:
+  using Deleter = void (*)(const GlApi&, GLuint);
+  GlName() = default;
+  GlName(const GlApi* gl, GLuint id, Deleter del) : gl_(gl), id_(id), del_(del) {}
+  GlName(const GlName&) = delete;
+  GlName& operator=(const GlName&) = delete;
+  GlName(GlName&& o) noexcept
+      : gl_(o.gl_), id_(std::exchange(o.id_, 0)), del_(o.del_) {}
+  GlName& operator=(GlName&& o) noexcept {
+    std::swap(gl_, o.gl_);
+    std::swap(id_, o.id_);
+    std::swap(del_, o.del_);
+    return *this;
+  }
+  ~GlName() {
+    if (id_ != 0) del_(*gl_, id_);
+  }
+  GLuint get() const { return id_; }
+
+ private:
+  const GlApi* gl_ = nullptr;
+  GLuint id_ = 0;
+  Deleter del_ = nullptr;
+};
+
+GlName MakeBuffer(const GlApi& gl) {
+  GLuint id = 0;
+  gl.GenBuffers(1, &id);
+  return GlName(&gl, id, [](const GlApi& g, GLuint i) { g.DeleteBuffers(1, &i); });
+}
+GlName MakeVertexArray(const GlApi& gl) {
+  GLuint id = 0;
+  gl.GenVertexArrays(1, &id);
+  return GlName(&gl, id, [](const GlApi& g, GLuint i) { g.DeleteVertexArrays(1, &i); });
+}
+GlName MakeTexture(const GlApi& gl) {
+  GLuint id = 0;
+  gl.GenTextures(1, &id);
+  return GlName(&gl, id, [](const GlApi& g, GLuint i) { g.DeleteTextures(1, &i); });
+}
+GlName MakeFramebuffer(const GlApi& gl) {
+  GLuint id = 0;
+  gl.GenFramebuffers(1, &id);
+  return GlName(&gl, id, [](const GlApi& g, GLuint i) { g.DeleteFramebuffers(1, &i); });
+}
+GlName MakeRenderbuffer(const GlApi& gl) {
+  GLuint id = 0;
+  gl.GenRenderbuffers(1, &id);
+  return GlName(&gl, id, [](const GlApi& g, GLuint i) { g.DeleteRenderbuffers(1, &i); });
+}
+
+struct GpuMesh {
+  GlName vao, vbo, ebo, texture;
+  GLsizei index_count = 0;
+  bool skinned = false;
+  /// Bounding sphere in the mesh (rest) frame, for view culling.
+  Eigen::Vector3f center = Eigen::Vector3f::Zero();
+  float radius = 0.0f;
+  /// Joints with a non-zero weight somewhere (skinned meshes).
+  std::vector<int> joints;
+};
+
+// Colour (RGBA8), labels (RG8UI: part, person) and depth (32-bit float) render buffers.
+struct RenderTarget {
+  int width = 0, height = 0;
+  GlName fbo, color, labels, depth;
+};
+
+struct LutCacheEntry {
+  std::vector<double> key;
+  std::unique_ptr<CameraLut> lut;
+};
+
+// Fills key (cleared first; no allocation once it has grown) with everything a table depends on.
+void CameraKey(const common::CameraModel& camera, int cube_face_px, std::vector<double>* key) {
+  std::vector<double>& k = *key;
+  k.clear();
+  if (const auto* p = std::get_if<common::PinholeCamera>(&camera)) {
+    for (double v : {0.0, double(p->width_px), double(p->height_px), p->fx_px, p->fy_px, p->cx_px,
+                     p->cy_px}) {
+      k.push_back(v);
+    }
+    k.insert(k.end(), p->distortion.begin(), p->distortion.end());
+  } else {
+    const auto& f = std::get<common::FisheyeCamera>(camera);
+    for (double v : {1.0, double(f.width_px), double(f.height_px), f.fx_px, f.fy_px, f.cx_px,
+                     f.cy_px, f.max_theta_rad, double(cube_face_px)}) {
+      k.push_back(v);
+    }
+    k.insert(k.end(), f.distortion.begin(), f.distortion.end());
+  }
+}
+
+Eigen::Matrix4d ProjectionFromK(const PinholeView& v, double n, double f, bool reversed_z) {
+  // Rows 0 and 1 put the point Project() gives at the GL pixel centre (u + 0.5, v + 0.5), with
+  // GL row v holding image row v: glReadPixels then returns rows top-first and no flip is needed.
+  Eigen::Matrix4d p = Eigen::Matrix4d::Zero();
+  p(0, 0) = 2.0 * v.fx_px / v.width_px;
+  p(0, 2) = (2.0 * v.cx_px + 1.0) / v.width_px - 1.0;
+  p(1, 1) = 2.0 * v.fy_px / v.height_px;
+  p(1, 2) = (2.0 * v.cy_px + 1.0) / v.height_px - 1.0;
+  if (reversed_z) {
+    // Window depth n (f - z) / (z (f - n)): 1 at near, 0 at far. With float depth this keeps
+    // ~1e-7 relative precision at every distance.
+    p(2, 2) = -n / (f - n);
+    p(2, 3) = n * f / (f - n);
+  } else {
+    p(2, 2) = (f + n) / (f - n);
+    p(2, 3) = -2.0 * f * n / (f - n);
+  }
+  p(3, 2) = 1.0;
+  return p;
+}
+
+class GlRenderer final : public Renderer {
+ public:
+  GlRenderer(const RendererOptions& options, std::unique_ptr<GlContext> context, GlBackend backend)
+      : options_(options), context_(std::move(context)), backend_(backend), gl_(context_->gl()) {}
+
+  ~GlRenderer() override {
+    // Members holding GL names are destroyed after this body, with this context current.
+    context_->MakeCurrent();
+  }
+
+  bool Init(std::string* error) {
+    GLint major = 0, minor = 0;
+    gl_.GetIntegerv(GL_MAJOR_VERSION, &major);
+    gl_.GetIntegerv(GL_MINOR_VERSION, &minor);
+    if (major * 10 + minor < 33) {
+      if (error) *error = "OpenGL 3.3 core is required, got " + std::to_string(major) + "." +
+                          std::to_string(minor);
+      return false;
+    }
+    auto str = [&](GLenum e) {
+      const GLubyte* s = gl_.GetString(e);
+      return s ? std::string(reinterpret_cast<const char*>(s)) : std::string("?");
+    };
+    description_ = std::string(context_->BackendName()) + "; " + str(GL_VENDOR) + "; " +
+                   str(GL_RENDERER) + "; " + str(GL_VERSION);
+    // GetProcAddress returns stubs for unknown names, so the version or extension decides.
+    bool clip_control = major * 10 + minor >= 45;
+    GLint num_ext = 0;
+    gl_.GetIntegerv(GL_NUM_EXTENSIONS, &num_ext);
+    for (GLint i = 0; i < num_ext && !clip_control; ++i) {
+      const GLubyte* e = gl_.GetStringi(GL_EXTENSIONS, static_cast<GLuint>(i));
+      if (e && std::strcmp(reinterpret_cast<const char*>(e), "GL_ARB_clip_control") == 0) {
+        clip_control = true;
+      }
+    }
+    reversed_z_ = clip_control && gl_.ClipControl != nullptr;
+    if (reversed_z_) gl_.ClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+
+    const std::string shadows = options_.shadows ? "#define POSEBENCH_SHADOWS\n" : "";
+    for (int textured = 0; textured < 2; ++textured) {
+      MainProgram& m = main_[textured];
+      const std::string defines = shadows + (textured ? "#define POSEBENCH_TEXTURED\n" : "");
+      if (!BuildProgram(std::string(render::kSkinningGlsl) + render::kMainVertexGlsl,
+                        defines + render::kMainFragmentGlsl, &m.program, error)) {
+        return false;
+      }
+      const GLuint mp = m.program.get();
+      m.bones = gl_.GetUniformLocation(mp, "u_bones");
+      m.view_proj = gl_.GetUniformLocation(mp, "u_view_proj");
+      m.light_tex = gl_.GetUniformLocation(mp, "u_light_tex");
+      m.normal_offset = gl_.GetUniformLocation(mp, "u_normal_offset_m");
+      m.ambient = gl_.GetUniformLocation(mp, "u_ambient");
+      m.directional = gl_.GetUniformLocation(mp, "u_directional");
+      m.dir_to_light = gl_.GetUniformLocation(mp, "u_dir_to_light");
+      m.person = gl_.GetUniformLocation(mp, "u_person");
+      m.shadow_rect = gl_.GetUniformLocation(mp, "u_shadow_rect");
+      gl_.UseProgram(mp);
+      if (textured) gl_.Uniform1i(gl_.GetUniformLocation(mp, "u_texture"), 0);
+      if (options_.shadows) gl_.Uniform1i(gl_.GetUniformLocation(mp, "u_shadow_map"), 1);
+    }
+    if (!BuildProgram(std::string(render::kSkinningGlsl) + render::kShadowVertexGlsl,
+                      render::kShadowFragmentGlsl, &shadow_program_, error)) {
+      return false;
+    }
+    s_bones_ = gl_.GetUniformLocation(shadow_program_.get(), "u_bones");
+    s_light_clip_ = gl_.GetUniformLocation(shadow_program_.get(), "u_light_clip");
+
+    if (options_.shadows) {
+      const int s = options_.shadow_map_size_px;
+      shadow_map_ = render_texture(GL_DEPTH_COMPONENT32F, s, s, GL_DEPTH_COMPONENT, GL_FLOAT);
+      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+      const float border[4] = {1, 1, 1, 1};  // outside the map: lit
+      gl_.TexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+      shadow_fbo_ = MakeFramebuffer(gl_);
+      gl_.BindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_.get());
+      gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D,
+                               shadow_map_.get(), 0);
+      gl_.DrawBuffer(GL_NONE);
+      gl_.ReadBuffer(GL_NONE);
+      if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        if (error) *error = "the shadow-map framebuffer is incomplete";
+        return false;
+      }
+    }
+    // Fixed state, identical for every backend.
+    gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl_.Enable(GL_DEPTH_TEST);
+    gl_.Disable(GL_BLEND);
+    gl_.Disable(GL_DITHER);
+    gl_.Disable(GL_MULTISAMPLE);
+    gl_.Disable(GL_FRAMEBUFFER_SRGB);
+    gl_.CullFace(GL_BACK);
+    if (gl_.GetError() != GL_NO_ERROR) {
+      if (error) *error = "OpenGL reported an error while setting up the renderer";
+      return false;
+    }
+    return true;
+  }
+
+  GlBackend backend() const override { return backend_; }
+  std::string Description() const override { return description_; }
+
+  MeshId Upload(const Mesh& mesh) override {
+    std::string why;
+    assert(mesh.IsValid(&why) && "Renderer::Upload needs a valid mesh");
+    (void)why;
+    context_->MakeCurrent();
+    const std::size_t n = mesh.positions.size();
+    std::vector<Vertex> vertices(n);
+    GpuMesh g;
+    g.skinned = mesh.IsSkinned();
+    std::vector<bool> used(common::kNumJoints, false);
+    Eigen::Vector3f lo = mesh.positions[0], hi = mesh.positions[0];
+    for (std::size_t i = 0; i < n; ++i) {
+      Vertex& v = vertices[i];
+      std::memset(&v, 0, sizeof(v));
+      for (int k = 0; k < 3; ++k) {
+        v.position[k] = mesh.positions[i][k];
+        v.normal[k] = mesh.normals[i][k];
+        v.color[k] = mesh.colors[i][k];
+      }
+      if (!mesh.uvs.empty()) {
+        v.uv[0] = mesh.uvs[i].x();
+        v.uv[1] = mesh.uvs[i].y();
+      }
+      if (g.skinned) {
+        for (int k = 0; k < 4; ++k) {
+          assert(mesh.skin[i].joint[k] < common::kNumJoints);
+          v.joints[k] = mesh.skin[i].joint[k];
+          v.weights[k] = mesh.skin[i].weight[k];
+          if (v.weights[k] != 0.0f) used[v.joints[k]] = true;
+        }
+      } else {
+        v.weights[0] = 1.0f;
+      }
+      v.part = mesh.part_ids.empty() ? 0 : mesh.part_ids[i];
+      lo = lo.cwiseMin(mesh.positions[i]);
+      hi = hi.cwiseMax(mesh.positions[i]);
+    }
+    g.center = 0.5f * (lo + hi);
+    for (const auto& p : mesh.positions) g.radius = std::max(g.radius, (p - g.center).norm());
+    g.radius *= 1.0001f;
+    for (int j = 0; j < common::kNumJoints; ++j) {
+      if (used[j]) g.joints.push_back(j);
+    }
+
+    g.vao = MakeVertexArray(gl_);
+    gl_.BindVertexArray(g.vao.get());
+    g.vbo = MakeBuffer(gl_);
+    gl_.BindBuffer(GL_ARRAY_BUFFER, g.vbo.get());
+    gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(n * sizeof(Vertex)), vertices.data(),
+                   GL_STATIC_DRAW);
+    g.ebo = MakeBuffer(gl_);
+    gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ebo.get());
+    gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER,
+                   static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
+                   mesh.indices.data(), GL_STATIC_DRAW);
+    g.index_count = static_cast<GLsizei>(mesh.indices.size());
+    auto attrib = [&](int loc, int count, std::size_t offset) {
+      gl_.EnableVertexAttribArray(loc);
+      gl_.VertexAttribPointer(loc, count, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                              reinterpret_cast<const void*>(offset));
+    };
+    attrib(render::kAttribPosition, 3, offsetof(Vertex, position));
+    attrib(render::kAttribNormal, 3, offsetof(Vertex, normal));
+    attrib(render::kAttribColor, 3, offsetof(Vertex, color));
+    attrib(render::kAttribUv, 2, offsetof(Vertex, uv));
+    attrib(render::kAttribWeights, 4, offsetof(Vertex, weights));
+    gl_.EnableVertexAttribArray(render::kAttribJoints);
+    gl_.VertexAttribIPointer(render::kAttribJoints, 4, GL_UNSIGNED_BYTE, sizeof(Vertex),
+                             reinterpret_cast<const void*>(offsetof(Vertex, joints)));
+    gl_.EnableVertexAttribArray(render::kAttribPart);
+    gl_.VertexAttribIPointer(render::kAttribPart, 1, GL_UNSIGNED_BYTE, sizeof(Vertex),
+                             reinterpret_cast<const void*>(offsetof(Vertex, part)));
+    gl_.BindVertexArray(0);
+
+    if (!mesh.texture.empty() && !mesh.uvs.empty()) {
+      cv::Mat rgba;
+      cv::cvtColor(mesh.texture, rgba, cv::COLOR_BGR2RGBA);
+      g.texture = render_texture(GL_SRGB8_ALPHA8, rgba.cols, rgba.rows, GL_RGBA,
+                                 GL_UNSIGNED_BYTE, rgba.data);
+      gl_.GenerateMipmap(GL_TEXTURE_2D);
+      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
+      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    }
+    meshes_.push_back(std::move(g));
+    return static_cast<MeshId>(meshes_.size() - 1);
+  }
+
+  void Render(const std::vector<DrawItem>& items, const Lighting& lighting,
+              const common::CameraModel& camera, const Eigen::Isometry3d& T_world_camera,
+              RenderedFrame* out) override {
+    assert(out != nullptr);
+    assert(common::IsValid(camera, nullptr));
+    context_->MakeCurrent();
+    const CameraLut& lut = GetLut(camera);
+    ComputeItemBounds(items);
+
+    Eigen::Matrix4d light_clip = Eigen::Matrix4d::Identity();
+    Eigen::Matrix4d light_tex = Eigen::Matrix4d::Identity();
+    Eigen::Vector3f to_light = lighting.direction_to_light_world;
+    to_light = to_light.norm() > 0 ? to_light.normalized() : Eigen::Vector3f(0, 1, 0);
+    Eigen::Vector4f shadow_rect(1, 1, 0, 0);  // empty: nothing casts
+    if (options_.shadows) {
+      LightMatrices(lighting, to_light.cast<double>(), &light_clip, &light_tex);
+      shadow_rect = ShadowPass(items, light_clip);
+    }
+
+    EnsureTarget(lut.atlas_width_px, lut.atlas_height_px);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, target_.fbo.get());
+    gl_.Disable(GL_SCISSOR_TEST);
+    gl_.Viewport(0, 0, lut.atlas_width_px, lut.atlas_height_px);
+    const float black[4] = {0, 0, 0, 1};
+    const GLuint zero_labels[4] = {0, 0, 0, 0};
+    const float clear_depth = reversed_z_ ? 0.0f : 1.0f;
+    gl_.DepthMask(GL_TRUE);
+    gl_.Enable(GL_FRAMEBUFFER_SRGB);
+    gl_.ClearBufferfv(GL_COLOR, 0, black);
+    gl_.ClearBufferuiv(GL_COLOR, 1, zero_labels);
+    gl_.ClearBufferfv(GL_DEPTH, 0, &clear_depth);
+    gl_.DepthFunc(reversed_z_ ? GL_GREATER : GL_LESS);
+    gl_.Enable(GL_CULL_FACE);
+    // The view projection maps image rows top-down onto GL rows bottom-up, a mirror: outside
+    // faces, counter-clockwise in the image, are clockwise in GL window coordinates.
+    gl_.FrontFace(GL_CW);
+    gl_.Enable(GL_SCISSOR_TEST);
+
+    const float normal_offset =
+        options_.shadows ? 1.5f * 2.0f * lighting.shadow_radius_m / options_.shadow_map_size_px
+                         : 0.0f;
+    const Eigen::Matrix4f light_tex_f = light_tex.cast<float>();
+    for (MainProgram& m : main_) {
+      gl_.UseProgram(m.program.get());
+      gl_.Uniform1f(m.normal_offset, normal_offset);
+      gl_.UniformMatrix4fv(m.light_tex, 1, GL_FALSE, light_tex_f.data());
+      gl_.Uniform3fv(m.ambient, 1, lighting.ambient_rgb.data());
+      gl_.Uniform3fv(m.directional, 1, lighting.directional_rgb.data());
+      gl_.Uniform3fv(m.dir_to_light, 1, to_light.data());
+      if (options_.shadows) gl_.Uniform4fv(m.shadow_rect, 1, shadow_rect.data());
+    }
+    if (options_.shadows) {
+      gl_.ActiveTexture(GL_TEXTURE1);
+      gl_.BindTexture(GL_TEXTURE_2D, shadow_map_.get());
+    }
+    gl_.ActiveTexture(GL_TEXTURE0);
+
+    const Eigen::Isometry3d T_camera_world = T_world_camera.inverse();
+    for (const PinholeView& view : lut.views) {
+      gl_.Viewport(view.atlas_x_px, 0, view.width_px, view.height_px);
+      gl_.Scissor(view.atlas_x_px, 0, view.width_px, view.height_px);
+      Eigen::Isometry3d T_view_world = Eigen::Isometry3d::Identity();
+      T_view_world.linear() = view.R_camera_view.transpose();
+      T_view_world = T_view_world * T_camera_world;
+      const Eigen::Matrix4f view_proj =
+          (ProjectionFromK(view, options_.near_m, options_.far_m, reversed_z_) *
+           T_view_world.matrix())
+              .cast<float>();
+      for (MainProgram& m : main_) {
+        gl_.UseProgram(m.program.get());
+        gl_.UniformMatrix4fv(m.view_proj, 1, GL_FALSE, view_proj.data());
+      }
+      int current = 1;  // main_[1] is in use after the loop above
+      for (std::size_t i = 0; i < items.size(); ++i) {
+        if (!SphereInView(view, T_view_world, bounds_[i])) continue;
+        const DrawItem& item = items[i];
+        const GpuMesh& mesh = meshes_[item.mesh];
+        const int textured = mesh.texture.get() != 0 ? 1 : 0;
+        if (textured != current) {
+          gl_.UseProgram(main_[textured].program.get());
+          current = textured;
+        }
+        SetBones(item, mesh, main_[textured].bones);
+        gl_.Uniform1ui(main_[textured].person, item.person_id);
+        if (textured) gl_.BindTexture(GL_TEXTURE_2D, mesh.texture.get());
+        gl_.BindVertexArray(mesh.vao.get());
+        gl_.DrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+      }
+    }
+    gl_.BindVertexArray(0);
+    // Off before reading: the bytes wanted are the stored sRGB codes, not a decoded copy.
+    gl_.Disable(GL_FRAMEBUFFER_SRGB);
+    ReadBack(lut, out);
+  }
+
+ private:
+  struct Sphere {
+    Eigen::Vector3d center;
+    double radius;
+  };
+
+  bool BuildProgram(const std::string& vs, const std::string& fs, GlName* program,
+                    std::string* error) {
+    auto compile = [&](GLenum type, const std::string& body, GLuint* shader) {
+      const std::string src = "#version 330 core\n" + body;
+      const char* p = src.c_str();
+      *shader = gl_.CreateShader(type);
+      gl_.ShaderSource(*shader, 1, &p, nullptr);
+      gl_.CompileShader(*shader);
+      GLint ok = 0;
+      gl_.GetShaderiv(*shader, GL_COMPILE_STATUS, &ok);
+      if (!ok) {
+        char log[2048] = {};
+        gl_.GetShaderInfoLog(*shader, sizeof(log) - 1, nullptr, log);
+        if (error) *error = std::string("shader compilation failed: ") + log;
+        gl_.DeleteShader(*shader);
+        return false;
+      }
+      return true;
+    };
+    GLuint v = 0, f = 0;
+    if (!compile(GL_VERTEX_SHADER, vs, &v)) return false;
+    if (!compile(GL_FRAGMENT_SHADER, fs, &f)) {
+      gl_.DeleteShader(v);
+      return false;
+    }
+    const GLuint p = gl_.CreateProgram();
+    *program = GlName(&gl_, p, [](const GlApi& g, GLuint i) { g.DeleteProgram(i); });
+    gl_.AttachShader(p, v);
+    gl_.AttachShader(p, f);
+    gl_.LinkProgram(p);
+    gl_.DeleteShader(v);
+    gl_.DeleteShader(f);
+    GLint ok = 0;
+    gl_.GetProgramiv(p, GL_LINK_STATUS, &ok);
+    if (!ok) {
+      char log[2048] = {};
+      gl_.GetProgramInfoLog(p, sizeof(log) - 1, nullptr, log);
+      if (error) *error = std::string("shader link failed: ") + log;
+      return false;
+    }
+    return true;
+  }
+
+  GlName render_texture(GLenum internal, int w, int h, GLenum format, GLenum type,
+                        const void* data = nullptr) {
+    GlName t = MakeTexture(gl_);
+    gl_.BindTexture(GL_TEXTURE_2D, t.get());
+    gl_.TexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internal), w, h, 0, format, type, data);
+    return t;
+  }
+
+  const CameraLut& GetLut(const common::CameraModel& camera) {
+    std::vector<double>& key = key_scratch_;
+    CameraKey(camera, options_.cube_face_px, &key);
+    for (const LutCacheEntry& e : lut_cache_) {
+      if (e.key == key) return *e.lut;
+    }
+    // A handful of cameras per renderer is the use (one per sensor); evict the oldest beyond.
+    if (lut_cache_.size() >= 8) lut_cache_.erase(lut_cache_.begin());
+    lut_cache_.push_back(
+        {key, std::make_unique<CameraLut>(render::BuildCameraLut(camera, options_.cube_face_px))});
+    return *lut_cache_.back().lut;
+  }
+
+  void ComputeItemBounds(const std::vector<DrawItem>& items) {
+    bounds_.resize(items.size());
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const DrawItem& item = items[i];
+      assert(item.mesh >= 0 && item.mesh < static_cast<int>(meshes_.size()));
+      const GpuMesh& m = meshes_[item.mesh];
+      const Eigen::Vector3d c = m.center.cast<double>();
+      if (item.skinning == nullptr || !m.skinned) {
+        bounds_[i] = {item.T_world_mesh.cast<double>() * c, m.radius};
+        continue;
+      }
+      // World points are convex blends of rigid images M_j v, each within radius of M_j c.
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (int j : m.joints) {
+        const Eigen::Matrix4d mj = (*item.skinning)[j].cast<double>();
+        mean += mj.topLeftCorner<3, 3>() * c + mj.topRightCorner<3, 1>();
+      }
+      mean /= std::max<std::size_t>(1, m.joints.size());
+      double spread = 0;
+      for (int j : m.joints) {
+        const Eigen::Matrix4d mj = (*item.skinning)[j].cast<double>();
+        spread = std::max(spread,
+                          (mj.topLeftCorner<3, 3>() * c + mj.topRightCorner<3, 1>() - mean).norm());
+      }
+      bounds_[i] = {mean, m.radius + spread};
+    }
+  }
+
+  bool SphereInView(const PinholeView& v, const Eigen::Isometry3d& T_view_world,
+                    const Sphere& s) const {
+    const Eigen::Vector3d p = T_view_world * s.center;
+    const double r = s.radius * 1.001 + 1e-4;
+    if (p.z() < options_.near_m - r || p.z() > options_.far_m + r) return false;
+    const double ax0 = (-0.5 - v.cx_px) / v.fx_px, ax1 = (v.width_px - 0.5 - v.cx_px) / v.fx_px;
+    const double ay0 = (-0.5 - v.cy_px) / v.fy_px, ay1 = (v.height_px - 0.5 - v.cy_px) / v.fy_px;
+    if ((p.x() - ax0 * p.z()) < -r * std::sqrt(1 + ax0 * ax0)) return false;
+    if ((ax1 * p.z() - p.x()) < -r * std::sqrt(1 + ax1 * ax1)) return false;
+    if ((p.y() - ay0 * p.z()) < -r * std::sqrt(1 + ay0 * ay0)) return false;
+    if ((ay1 * p.z() - p.y()) < -r * std::sqrt(1 + ay1 * ay1)) return false;
+    return true;
+  }
+
+  void SetBones(const DrawItem& item, const GpuMesh& mesh, GLint u_bones) {
+    if (item.skinning != nullptr && mesh.skinned) {
+      gl_.UniformMatrix4fv(u_bones, common::kNumJoints, GL_FALSE, (*item.skinning)[0].data());
+      return;
+    }
+    const Eigen::Matrix4f m = item.T_world_mesh.matrix();
+    if (!mesh.skinned) {  // every vertex is on joint 0
+      gl_.UniformMatrix4fv(u_bones, 1, GL_FALSE, m.data());
+      return;
+    }
+    // A skinned mesh drawn rigidly: every joint moves with T_world_mesh.
+    for (auto& b : rigid_bones_) b = m;
+    gl_.UniformMatrix4fv(u_bones, common::kNumJoints, GL_FALSE, rigid_bones_[0].data());
+  }
+
+  void LightMatrices(const Lighting& lighting, const Eigen::Vector3d& L,
+                     Eigen::Matrix4d* clip, Eigen::Matrix4d* tex) const {
+    const Eigen::Vector3d helper =
+        std::abs(L.y()) < 0.99 ? Eigen::Vector3d(0, 1, 0) : Eigen::Vector3d(1, 0, 0);
+    const Eigen::Vector3d x = helper.cross(L).normalized();
+    const Eigen::Vector3d y = L.cross(x);
+    const Eigen::Vector3d c = lighting.shadow_center_world.cast<double>();
+    const double r = std::max(1e-3, static_cast<double>(lighting.shadow_radius_m));
+    // Depth covers twice the radius along the light so tall occluders above the region count.
+    const double rd = 2.0 * r;
+    Eigen::Matrix4d light = Eigen::Matrix4d::Identity();  // world -> (x/r, y/r, depth in [0,1])
+    light.block<1, 3>(0, 0) = x.transpose() / r;
+    light(0, 3) = -x.dot(c) / r;
+    light.block<1, 3>(1, 0) = y.transpose() / r;
+    light(1, 3) = -y.dot(c) / r;
+    light.block<1, 3>(2, 0) = -L.transpose() / (2 * rd);
+    light(2, 3) = 0.5 + L.dot(c) / (2 * rd);
+    *clip = light;
+    if (!reversed_z_) {  // GL's default clip depth is [-1, 1]
+      clip->row(2) = 2.0 * light.row(2) - Eigen::RowVector4d(0, 0, 0, 1);
+    }
+    Eigen::Matrix4d to_tex = Eigen::Matrix4d::Identity();
+    to_tex(0, 0) = to_tex(1, 1) = 0.5;
+    to_tex(0, 3) = to_tex(1, 3) = 0.5;
+    // A 5 mm constant bias on top of the normal offset.
+    to_tex(2, 3) = -0.005 / (2 * rd);
+    *tex = to_tex * light;
+  }
+
+  // Draws the casters into the part of the shadow map they cover and returns that part (see
+  // u_shadow_rect). The projection stays the whole region's, so texels keep fixed world
+  // positions; the scissor only saves clearing, rasterising and sampling the rest (a person
+  // covers a few percent of a 12 m region, and a full 1024^2 pass cost more than the frame).
+  Eigen::Vector4f ShadowPass(const std::vector<DrawItem>& items, const Eigen::Matrix4d& light_clip) {
+    const int s = options_.shadow_map_size_px;
+    int x0 = s, y0 = s, x1 = 0, y1 = 0;
+    const double sx = light_clip.block<1, 3>(0, 0).norm(), sy = light_clip.block<1, 3>(1, 0).norm();
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      if (!items[i].casts_shadow) continue;
+      const Eigen::Vector4d q = light_clip * bounds_[i].center.homogeneous();
+      const double rx = bounds_[i].radius * sx, ry = bounds_[i].radius * sy;
+      // NDC -> texels, widened by two texels for the filter footprint and rounding.
+      x0 = std::min(x0, static_cast<int>(std::floor((q.x() - rx + 1.0) * 0.5 * s)) - 2);
+      x1 = std::max(x1, static_cast<int>(std::ceil((q.x() + rx + 1.0) * 0.5 * s)) + 2);
+      y0 = std::min(y0, static_cast<int>(std::floor((q.y() - ry + 1.0) * 0.5 * s)) - 2);
+      y1 = std::max(y1, static_cast<int>(std::ceil((q.y() + ry + 1.0) * 0.5 * s)) + 2);
+    }
+    x0 = std::max(x0, 0);
+    y0 = std::max(y0, 0);
+    x1 = std::min(x1, s);
+    y1 = std::min(y1, s);
+    if (x1 - x0 < 3 || y1 - y0 < 3) return Eigen::Vector4f(1, 1, 0, 0);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_.get());
+    gl_.Viewport(0, 0, s, s);
+    gl_.Enable(GL_SCISSOR_TEST);
+    gl_.Scissor(x0, y0, x1 - x0, y1 - y0);
+    gl_.DepthMask(GL_TRUE);
+    const float one = 1.0f;
+    gl_.ClearBufferfv(GL_DEPTH, 0, &one);
+    gl_.DepthFunc(GL_LESS);
+    // Closed casters only need their light-facing side; culling the rest halves the triangles
+    // llvmpipe sets up. The light's projection is not mirrored, hence counter-clockwise.
+    gl_.Enable(GL_CULL_FACE);
+    gl_.FrontFace(GL_CCW);
+    gl_.UseProgram(shadow_program_.get());
+    const Eigen::Matrix4f m = light_clip.cast<float>();
+    gl_.UniformMatrix4fv(s_light_clip_, 1, GL_FALSE, m.data());
+    for (const DrawItem& item : items) {
+      if (!item.casts_shadow) continue;
+      const GpuMesh& mesh = meshes_[item.mesh];
+      SetBones(item, mesh, s_bones_);
+      gl_.BindVertexArray(mesh.vao.get());
+      gl_.DrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+    }
+    gl_.BindVertexArray(0);
+    const float inv = 1.0f / static_cast<float>(s);
+    return Eigen::Vector4f((x0 + 1) * inv, (y0 + 1) * inv, (x1 - 1) * inv, (y1 - 1) * inv);
+  }
+
+  void EnsureTarget(int w, int h) {
+    if (target_.width == w && target_.height == h) return;
+    RenderTarget t;
+    t.width = w;
+    t.height = h;
+    t.fbo = MakeFramebuffer(gl_);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, t.fbo.get());
+    auto rb = [&](GLenum format, GLenum attachment) {
+      GlName r = MakeRenderbuffer(gl_);
+      gl_.BindRenderbuffer(GL_RENDERBUFFER, r.get());
+      gl_.RenderbufferStorage(GL_RENDERBUFFER, format, w, h);
+      gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, r.get());
+      return r;
+    };
+    t.color = rb(GL_SRGB8_ALPHA8, GL_COLOR_ATTACHMENT0);
+    t.labels = rb(GL_RG8UI, GL_COLOR_ATTACHMENT1);
+    t.depth = rb(GL_DEPTH_COMPONENT32F, GL_DEPTH_ATTACHMENT);
+    const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+    gl_.DrawBuffers(2, buffers);
+    [[maybe_unused]] const GLenum status = gl_.CheckFramebufferStatus(GL_FRAMEBUFFER);
+    assert(status == GL_FRAMEBUFFER_COMPLETE);
+    target_ = std::move(t);
+  }
+
+  void ReadBack(const CameraLut& lut, RenderedFrame* out) {
+    const int w = lut.width_px, h = lut.height_px;
+    const int aw = lut.atlas_width_px, ah = lut.atlas_height_px;
+    out->bgr.create(h, w, CV_8UC3);
+    out->depth_m.create(h, w, CV_32F);
+    out->part_id.create(h, w, CV_8U);
+    out->person_id.create(h, w, CV_8U);
+    rgba_.create(ah, aw, CV_8UC4);
+    labels_.create(ah, aw, CV_8UC2);
+    const bool direct = lut.direct;
+    if (!direct) depth_raw_.create(ah, aw, CV_32F);
+    cv::Mat& depth = direct ? out->depth_m : depth_raw_;
+    assert(rgba_.isContinuous() && labels_.isContinuous() && depth.isContinuous());
+
+    gl_.ReadBuffer(GL_COLOR_ATTACHMENT0);
+    gl_.ReadPixels(0, 0, aw, ah, GL_RGBA, GL_UNSIGNED_BYTE, rgba_.data);
+    gl_.ReadBuffer(GL_COLOR_ATTACHMENT1);
+    gl_.ReadPixels(0, 0, aw, ah, GL_RG_INTEGER, GL_UNSIGNED_BYTE, labels_.data);
+    gl_.ReadPixels(0, 0, aw, ah, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data);
+
+    const float n = static_cast<float>(options_.near_m), f = static_cast<float>(options_.far_m);
+    const float nf = n * f, fmn = f - n;
+    const bool rev = reversed_z_;
+    auto linear = [=](float d) -> float {
+      if (rev) return d <= 0.0f ? 0.0f : nf / (d * fmn + n);
+      return d >= 1.0f ? 0.0f : nf / (f - d * fmn);
+    };
+    if (direct) {
+      cv::cvtColor(rgba_, out->bgr, cv::COLOR_RGBA2BGR);
+      cv::Mat planes[2] = {out->part_id, out->person_id};
+      cv::split(labels_, planes);
+      float* z = out->depth_m.ptr<float>();
+      const std::size_t count = static_cast<std::size_t>(w) * h;
+      for (std::size_t i = 0; i < count; ++i) z[i] = linear(z[i]);
+      return;
+    }
+    const std::int32_t* src = lut.source_index.data();
+    const float* scale = lut.depth_scale.data();
+    const std::uint8_t* rgba = rgba_.data;
+    const std::uint8_t* lab = labels_.data;
+    const float* dr = depth_raw_.ptr<float>();
+    std::uint8_t* bgr = out->bgr.data;
+    std::uint8_t* part = out->part_id.data;
+    std::uint8_t* person = out->person_id.data;
+    float* z = out->depth_m.ptr<float>();
+    const std::size_t count = static_cast<std::size_t>(w) * h;
+    for (std::size_t i = 0; i < count; ++i) {
+      const std::int32_t s = src[i];
+      if (s < 0) {
+        bgr[3 * i] = bgr[3 * i + 1] = bgr[3 * i + 2] = 0;
+        part[i] = person[i] = 0;
+        z[i] = 0.0f;
+        continue;
+      }
+      const std::uint8_t* c = rgba + 4 * static_cast<std::size_t>(s);
+      bgr[3 * i] = c[2];
+      bgr[3 * i + 1] = c[1];
+      bgr[3 * i + 2] = c[0];
+      part[i] = lab[2 * static_cast<std::size_t>(s)];
+      person[i] = lab[2 * static_cast<std::size_t>(s) + 1];
+      const float zl = linear(dr[s]);
+      // Keep "no hit" at 0 even where the scale is 0 or negative (beyond 90 degrees).
+      z[i] = zl == 0.0f ? 0.0f : zl * scale[i];
+    }
+  }
+
+  RendererOptions options_;
+  std::unique_ptr<GlContext> context_;  // first: outlives every GL name below
+  GlBackend backend_;
+  const GlApi& gl_;
+  std::string description_;
+  bool reversed_z_ = false;
+  // The main program without ([0]) and with ([1]) a texture: separate programs because llvmpipe
+  // would sample under a uniform branch anyway.
+  struct MainProgram {
+    GlName program;
+    GLint bones = -1, view_proj = -1, light_tex = -1, normal_offset = -1, ambient = -1,
+          directional = -1, dir_to_light = -1, person = -1, shadow_rect = -1;
+  };
+  MainProgram main_[2];
+  GlName shadow_program_;
+  GLint s_bones_ = -1, s_light_clip_ = -1;
+  SkinningMatrices rigid_bones_;
+  GlName shadow_map_, shadow_fbo_;
+  std::vector<GpuMesh> meshes_;
+  RenderTarget target_;
+  std::vector<LutCacheEntry> lut_cache_;
+  std::vector<double> key_scratch_;
+  std::vector<Sphere> bounds_;
+  cv::Mat rgba_, labels_, depth_raw_;
+};
+
+std::unique_ptr<Renderer> TryBackend(const RendererOptions& options, GlBackend backend,
+                                     std::string* error) {
+  std::unique_ptr<GlContext> context = backend == GlBackend::kEgl
+                                           ? render::CreateEglContext(error)
+                                           : render::CreateOsMesaContext(error);
+  if (!context) return nullptr;
+  auto renderer = std::make_unique<GlRenderer>(options, std::move(context), backend);
+  if (!renderer->Init(error)) return nullptr;
+  return renderer;
+}
+
+}  // namespace
+
+std::unique_ptr<Renderer> Renderer::Create(const RendererOptions& options, std::string* error) {
+  std::string why;
+  if (!options.IsValid(&why)) {
+    if (error) *error = "invalid renderer options: " + why;
+    return nullptr;
+  }
+  GlBackend backend = options.backend;
+  if (backend == GlBackend::kAuto) {
+    if (const char* env = std::getenv("POSEBENCH_GL"); env != nullptr && *env != '\0') {
+      const std::optional<GlBackend> b = GlBackendFromName(env);
+      if (!b) {
+        if (error) *error = std::string("POSEBENCH_GL=") + env + ": expected egl, osmesa or auto";
+        return nullptr;
+      }
+      backend = *b;
+    }
+  }
+  if (backend != GlBackend::kAuto) {
+    std::unique_ptr<Renderer> r = TryBackend(options, backend, &why);
+    if (!r && error) *error = std::string(GlBackendName(backend)) + " renderer failed: " + why;
+    return r;
+  }
+  std::string egl_error, osmesa_error;
+  if (auto r = TryBackend(options, GlBackend::kEgl, &egl_error)) return r;
+  if (auto r = TryBackend(options, GlBackend::kOsMesa, &osmesa_error)) return r;
+  if (error) {
+    *error = "no OpenGL backend started: EGL: " + egl_error + "; OSMesa: " + osmesa_error;
+  }
+  return nullptr;
+}
+
+}  // namespace posebench::sim

@@ -1,0 +1,110 @@
+// GLSL 330 core sources of the renderer's two programs. Internal.
+#pragma once
+
+namespace posebench::sim::render {
+
+// Vertex attribute locations shared by both programs and the vertex layout in renderer.cpp.
+inline constexpr int kAttribPosition = 0;
+inline constexpr int kAttribNormal = 1;
+inline constexpr int kAttribColor = 2;
+inline constexpr int kAttribUv = 3;
+inline constexpr int kAttribWeights = 4;
+inline constexpr int kAttribJoints = 5;
+inline constexpr int kAttribPart = 6;
+
+// Skinning shared by both vertex shaders. Rigid meshes carry joint 0 with weight 1 and get
+// T_world_mesh in u_bones[0], so one branch-free path serves both (llvmpipe runs both sides of
+// a branch under a mask, so a branch would cost the blend anyway).
+inline constexpr const char* kSkinningGlsl = R"(
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 4) in vec4 a_weights;
+layout(location = 5) in uvec4 a_joints;
+uniform mat4 u_bones[17];
+mat4 SkinMatrix() {
+  return a_weights.x * u_bones[a_joints.x] + a_weights.y * u_bones[a_joints.y] +
+         a_weights.z * u_bones[a_joints.z] + a_weights.w * u_bones[a_joints.w];
+}
+)";
+
+inline constexpr const char* kMainVertexGlsl = R"(
+layout(location = 2) in vec3 a_color;
+layout(location = 3) in vec2 a_uv;
+layout(location = 6) in uint a_part;
+uniform mat4 u_view_proj;      // world -> clip
+uniform mat4 u_light_tex;      // world -> shadow-map texture coordinates and depth
+uniform float u_normal_offset_m;
+out vec3 v_color;
+out vec2 v_uv;
+out vec3 v_normal;
+out vec3 v_shadow;
+flat out uint v_part;
+vec3 SrgbToLinear(vec3 c) {
+  return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
+}
+void main() {
+  mat4 m = SkinMatrix();
+  vec4 world = m * vec4(a_position, 1.0);
+  vec3 n = normalize(mat3(m) * a_normal);
+  gl_Position = u_view_proj * world;
+  // Normal offset keeps lit surfaces from shadowing themselves (acne) without a large bias.
+  v_shadow = (u_light_tex * vec4(world.xyz + n * u_normal_offset_m, 1.0)).xyz;
+  v_normal = n;
+  v_color = SrgbToLinear(clamp(a_color, 0.0, 1.0));
+  v_uv = a_uv;
+  v_part = a_part;
+}
+)";
+
+inline constexpr const char* kMainFragmentGlsl = R"(
+in vec3 v_color;
+in vec2 v_uv;
+in vec3 v_normal;
+in vec3 v_shadow;
+flat in uint v_part;
+#ifdef POSEBENCH_TEXTURED
+uniform sampler2D u_texture;
+#endif
+uniform vec3 u_ambient;
+uniform vec3 u_directional;
+uniform vec3 u_dir_to_light;
+uniform uint u_person;
+#ifdef POSEBENCH_SHADOWS
+uniform sampler2DShadow u_shadow_map;
+// The part of the map the casters were drawn into this frame, in texture coordinates, one
+// texel inside the drawn area so 2x2 filtering never reads texels of an earlier frame.
+uniform vec4 u_shadow_rect;
+#endif
+layout(location = 0) out vec4 o_color;
+layout(location = 1) out uvec2 o_label;
+void main() {
+  vec3 albedo = v_color;
+#ifdef POSEBENCH_TEXTURED
+  albedo *= texture(u_texture, v_uv).rgb;
+#endif
+  float ndl = max(dot(normalize(v_normal), u_dir_to_light), 0.0);
+  float lit = 1.0;
+#ifdef POSEBENCH_SHADOWS
+  // llvmpipe samples under a mask whatever the condition, so the test only picks the result.
+  if (all(greaterThan(v_shadow.xy, u_shadow_rect.xy)) &&
+      all(lessThan(v_shadow.xy, u_shadow_rect.zw))) {
+    lit = texture(u_shadow_map, v_shadow);
+  }
+#endif
+  vec3 c = albedo * (u_ambient + u_directional * (ndl * lit));
+  // Linear; the sRGB colour buffer (GL_FRAMEBUFFER_SRGB) encodes it.
+  o_color = vec4(c, 1.0);
+  o_label = uvec2(v_part, u_person);
+}
+)";
+
+inline constexpr const char* kShadowVertexGlsl = R"(
+uniform mat4 u_light_clip;  // world -> light clip space (orthographic)
+void main() { gl_Position = u_light_clip * (SkinMatrix() * vec4(a_position, 1.0)); }
+)";
+
+inline constexpr const char* kShadowFragmentGlsl = R"(
+void main() {}
+)";
+
+}  // namespace posebench::sim::render

@@ -1,0 +1,321 @@
+#include "sim/sequence/sequence_writer.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "sim/sequence/ground_truth_json.h"
+
+namespace posebench::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string FrameName(int index, const char* ext) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%06d.%s", index, ext);
+  return buf;
+}
+
+void HashMat(const cv::Mat& m, Sha256* sha) {
+  if (m.empty()) return;
+  if (m.isContinuous()) {
+    sha->Update(m.data, m.total() * m.elemSize());
+  } else {
+    for (int r = 0; r < m.rows; ++r) sha->Update(m.ptr(r), m.cols * m.elemSize());
+  }
+}
+
+bool WriteRaw(const fs::path& path, const cv::Mat& m, std::string* error) {
+  std::ofstream out(path, std::ios::binary);
+  for (int r = 0; r < m.rows && out; ++r) {
+    out.write(reinterpret_cast<const char*>(m.ptr(r)), static_cast<std::streamsize>(m.cols * m.elemSize()));
+  }
+  if (!out) {
+    *error = path.string() + ": write failed";
+    return false;
+  }
+  return true;
+}
+
+bool WritePng(const fs::path& path, const cv::Mat& m, int compression, std::string* error) {
+  if (!cv::imwrite(path.string(), m, {cv::IMWRITE_PNG_COMPRESSION, compression})) {
+    *error = path.string() + ": PNG write failed";
+    return false;
+  }
+  return true;
+}
+
+bool WriteCalibration(const fs::path& path, const CameraFrame& c, std::string* error) {
+  cv::FileStorage fsw(path.string(), cv::FileStorage::WRITE);
+  if (!fsw.isOpened()) {
+    *error = path.string() + ": cannot write";
+    return false;
+  }
+  fsw << "image_width" << common::Width(c.model);
+  fsw << "image_height" << common::Height(c.model);
+  if (const auto* p = std::get_if<common::PinholeCamera>(&c.model)) {
+    fsw << "camera_model" << "pinhole";
+    const Eigen::Matrix3d K = p->K();
+    cv::Mat k(3, 3, CV_64F);
+    for (int r = 0; r < 3; ++r)
+      for (int col = 0; col < 3; ++col) k.at<double>(r, col) = K(r, col);
+    fsw << "camera_matrix" << k;
+    fsw << "distortion_coefficients" << cv::Mat(1, 5, CV_64F, const_cast<double*>(p->distortion.data())).clone();
+  } else {
+    const auto& f = std::get<common::FisheyeCamera>(c.model);
+    fsw << "camera_model" << "fisheye_kannala_brandt";
+    cv::Mat k = (cv::Mat_<double>(3, 3) << f.fx_px, 0, f.cx_px, 0, f.fy_px, f.cy_px, 0, 0, 1);
+    fsw << "camera_matrix" << k;
+    fsw << "distortion_coefficients" << cv::Mat(1, 4, CV_64F, const_cast<double*>(f.distortion.data())).clone();
+    fsw << "max_theta_rad" << f.max_theta_rad;
+  }
+  cv::Mat T(4, 4, CV_64F);
+  for (int r = 0; r < 4; ++r)
+    for (int col = 0; col < 4; ++col) T.at<double>(r, col) = c.T_world_camera.matrix()(r, col);
+  fsw << "T_world_camera_first_frame" << T;
+  fsw << "depth_png_unit" << "millimetre";
+  return true;
+}
+
+}  // namespace
+
+bool SequenceWriterOptions::IsValid(std::string* error) const {
+  if (movie_size.width < 16 || movie_size.height < 16) {
+    *error = "movie_size must be at least 16x16";
+    return false;
+  }
+  if (contact_sheet_frames < 1 || contact_sheet_frames > 100) {
+    *error = "contact_sheet_frames must be in [1, 100]";
+    return false;
+  }
+  if (png_compression < 0 || png_compression > 9) {
+    *error = "png_compression must be in [0, 9]";
+    return false;
+  }
+  return true;
+}
+
+SequenceWriter::~SequenceWriter() {
+  if (!finished_ && !tmp_dir_.empty()) {
+    movie_.release();
+    gt_.reset();
+    std::error_code ec;
+    fs::remove_all(tmp_dir_, ec);
+  }
+}
+
+std::unique_ptr<SequenceWriter> SequenceWriter::Open(const std::string& dir,
+                                                     const Scenario& scenario,
+                                                     const SequenceWriterOptions& options,
+                                                     std::string* error) {
+  if (!options.IsValid(error)) return nullptr;
+  if (fs::exists(dir) && !options.overwrite) {
+    *error = dir + ": already exists (pass --overwrite to replace it)";
+    return nullptr;
+  }
+  std::unique_ptr<SequenceWriter> w(new SequenceWriter());
+  w->dir_ = fs::path(dir).lexically_normal().string();
+  if (!w->dir_.empty() && w->dir_.back() == '/') w->dir_.pop_back();
+  w->tmp_dir_ = w->dir_ + ".tmp-" + std::to_string(::getpid());
+  w->scenario_ = scenario;
+  w->options_ = options;
+  std::error_code ec;
+  fs::remove_all(w->tmp_dir_, ec);
+  fs::create_directories(w->tmp_dir_, ec);
+  if (ec) {
+    *error = w->tmp_dir_ + ": cannot create folder: " + ec.message();
+    w->tmp_dir_.clear();
+    return nullptr;
+  }
+  for (const auto& c : scenario.cameras) {
+    for (const char* sub : {"color", "depth_mm", "depth_m", "truth_depth_m", "part_id", "person_id"}) {
+      const bool truth = std::string(sub) == "truth_depth_m" || std::string(sub) == "part_id" ||
+                         std::string(sub) == "person_id";
+      const bool depth = std::string(sub).rfind("depth", 0) == 0 || std::string(sub) == "truth_depth_m";
+      if (truth && !options.ground_truth) continue;
+      if (depth && !c.sensor.depth) continue;
+      fs::create_directories(fs::path(w->tmp_dir_) / c.name / sub, ec);
+    }
+  }
+  if (options.ground_truth) {
+    w->gt_path_ = (fs::path(w->tmp_dir_) / "ground_truth.jsonl").string();
+    w->gt_ = std::make_unique<std::ofstream>(w->gt_path_, std::ios::binary);
+  }
+  if (options.contact_sheet) {
+    const int n = std::min(options.contact_sheet_frames, scenario.frames);
+    for (int i = 0; i < n; ++i) {
+      w->thumbnail_frames_.push_back(n == 1 ? 0 : static_cast<int>(std::lround(
+                                                      static_cast<double>(i) * (scenario.frames - 1) / (n - 1))));
+    }
+  }
+  return w;
+}
+
+void DrawSkeleton(const PersonView& view, double scale, cv::Mat* image) {
+  auto pt = [&](int j) {
+    return cv::Point(static_cast<int>(std::lround(view.joints_px[j].x() * scale)),
+                     static_cast<int>(std::lround(view.joints_px[j].y() * scale)));
+  };
+  for (int j = 0; j < common::kNumJoints; ++j) {
+    const auto parent = common::Parent(static_cast<common::Joint>(j));
+    if (!parent) continue;
+    const int p = common::Index(*parent);
+    if (!view.in_view[j] || !view.in_view[p]) continue;
+    cv::line(*image, pt(p), pt(j), cv::Scalar(40, 220, 40), 1, cv::LINE_AA);
+  }
+  for (int j = 0; j < common::kNumJoints; ++j) {
+    if (!view.in_view[j]) continue;
+    // Green: visible; red: in view but occluded.
+    const cv::Scalar color = view.visible[j] ? cv::Scalar(60, 255, 60) : cv::Scalar(60, 60, 255);
+    cv::circle(*image, pt(j), 2, color, cv::FILLED, cv::LINE_AA);
+  }
+}
+
+bool SequenceWriter::Write(const WorldFrame& frame, std::string* error) {
+  const fs::path root(tmp_dir_);
+  for (const CameraFrame& c : frame.cameras) {
+    const fs::path cam = root / c.name;
+    HashMat(c.bgr, &sha_);
+    if (!WritePng(cam / "color" / FrameName(frame.index, "png"), c.bgr, options_.png_compression, error)) return false;
+    if (!c.depth_m.empty()) {
+      HashMat(c.depth_m, &sha_);
+      cv::Mat mm;
+      c.depth_m.convertTo(mm, CV_16U, 1000.0);  // saturates beyond 65.535 m
+      if (!WritePng(cam / "depth_mm" / FrameName(frame.index, "png"), mm, options_.png_compression, error)) return false;
+      if (!WriteRaw(cam / "depth_m" / FrameName(frame.index, "f32"), c.depth_m, error)) return false;
+    }
+    if (options_.ground_truth) {
+      if (!c.depth_m.empty()) {
+        HashMat(c.exact.depth_m, &sha_);
+        if (!WriteRaw(cam / "truth_depth_m" / FrameName(frame.index, "f32"), c.exact.depth_m, error)) return false;
+      }
+      HashMat(c.exact.part_id, &sha_);
+      HashMat(c.exact.person_id, &sha_);
+      if (!WritePng(cam / "part_id" / FrameName(frame.index, "png"), c.exact.part_id, options_.png_compression, error)) return false;
+      if (!WritePng(cam / "person_id" / FrameName(frame.index, "png"), c.exact.person_id, options_.png_compression, error)) return false;
+    }
+    if (frames_written_ == 0 && !WriteCalibration(cam / "calibration.yaml", c, error)) return false;
+  }
+  if (options_.ground_truth) {
+    const std::string line = FrameTruthToJson(frame).dump() + "\n";
+    sha_.Update(line);
+    *gt_ << line;
+    if (!*gt_) {
+      *error = gt_path_ + ": write failed";
+      return false;
+    }
+  }
+  if (!frame.cameras.empty() && (options_.movie || options_.contact_sheet)) {
+    const CameraFrame& c = frame.cameras.front();
+    cv::Mat small;
+    cv::resize(c.bgr, small, options_.movie_size, 0, 0, cv::INTER_AREA);
+    if (options_.ground_truth) {
+      const double scale = static_cast<double>(options_.movie_size.width) / c.bgr.cols;
+      for (const PersonTruth& p : frame.people) {
+        if (!p.views.empty()) DrawSkeleton(p.views.front(), scale, &small);
+      }
+    }
+    if (options_.movie) {
+      if (!movie_.isOpened()) {
+        const std::string path = (root / "movie.avi").string();
+        movie_.open(path, cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
+                    scenario_.fps, options_.movie_size, true);
+        if (!movie_.isOpened()) {
+          *error = path + ": cannot open the MJPEG movie writer";
+          return false;
+        }
+      }
+      movie_.write(small);
+    }
+    for (int f : thumbnail_frames_) {
+      if (f == frame.index) {
+        cv::Mat thumb = small.clone();
+        cv::putText(thumb, std::to_string(frame.index), {4, 14}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                    cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+        thumbnails_.push_back(thumb);
+        break;
+      }
+    }
+  }
+  ++frames_written_;
+  return true;
+}
+
+bool SequenceWriter::Finish(std::string* error) {
+  movie_.release();
+  if (gt_) {
+    gt_->close();
+    gt_.reset();
+  }
+  hash_ = sha_.HexDigest();
+  const fs::path root(tmp_dir_);
+  if (!thumbnails_.empty()) {
+    const int cols = std::min<int>(4, static_cast<int>(thumbnails_.size()));
+    const int rows = (static_cast<int>(thumbnails_.size()) + cols - 1) / cols;
+    const cv::Size t = thumbnails_.front().size();
+    cv::Mat sheet(rows * t.height, cols * t.width, CV_8UC3, cv::Scalar(32, 32, 32));
+    for (std::size_t i = 0; i < thumbnails_.size(); ++i) {
+      const int r = static_cast<int>(i) / cols, c = static_cast<int>(i) % cols;
+      thumbnails_[i].copyTo(sheet(cv::Rect(c * t.width, r * t.height, t.width, t.height)));
+    }
+    if (!WritePng(root / "contact_sheet.png", sheet, 3, error)) return false;
+  }
+  nlohmann::json cams = nlohmann::json::array();
+  for (const auto& c : scenario_.cameras) {
+    cams.push_back(nlohmann::json{{"name", c.name},
+                                  {"intrinsics", CameraToJson(c.model)},
+                                  {"depth", c.sensor.depth},
+                                  {"depth_noise", c.sensor.depth_noise},
+                                  {"rgb_noise", c.sensor.rgb_noise}});
+  }
+  nlohmann::json manifest = {
+      {"schema", "posebench.sequence/1"},
+      {"producer", options_.producer},
+      {"scenario", scenario_.name},
+      {"scenario_file", scenario_.source_path},
+      {"description", scenario_.description},
+      {"frames", frames_written_},
+      {"fps", scenario_.fps},
+      {"seed", scenario_.seed},
+      {"people", scenario_.people.size()},
+      {"cameras", cams},
+      {"ground_truth", options_.ground_truth},
+      {"depth_png_unit", "millimetre"},
+      {"depth_raw", "float32 little-endian metres, row-major, z along the optical axis, 0 = none"},
+      {"renderer", options_.renderer_description},
+      {"sequence_hash_sha256", hash_},
+  };
+  {
+    std::ofstream out(root / "manifest.json", std::ios::binary);
+    out << manifest.dump(2) << "\n";
+    if (!out) {
+      *error = (root / "manifest.json").string() + ": write failed";
+      return false;
+    }
+  }
+  std::error_code ec;
+  if (fs::exists(dir_)) {
+    fs::remove_all(dir_, ec);
+    if (ec) {
+      *error = dir_ + ": cannot replace: " + ec.message();
+      return false;
+    }
+  }
+  if (!fs::path(dir_).parent_path().empty()) fs::create_directories(fs::path(dir_).parent_path(), ec);
+  fs::rename(tmp_dir_, dir_, ec);
+  if (ec) {
+    *error = "cannot move " + tmp_dir_ + " to " + dir_ + ": " + ec.message();
+    return false;
+  }
+  finished_ = true;
+  return true;
+}
+
+}  // namespace posebench::sim

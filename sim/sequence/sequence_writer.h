@@ -1,0 +1,81 @@
+// Writes a rendered sequence to a folder other tools can read:
+//
+//   DIR/manifest.json            schema, scenario, frames, fps, cameras, renderer, sequence hash
+//   DIR/ground_truth.jsonl       one JSON object per frame (sim/sequence/ground_truth_json.h)
+//   DIR/<camera>/calibration.yaml  OpenCV FileStorage: camera_matrix, distortion_coefficients,
+//                                image_width, image_height, camera_model
+//   DIR/<camera>/color/NNNNNN.png        BGR8 observation (with sensor noise)
+//   DIR/<camera>/depth_mm/NNNNNN.png     16-bit depth in millimetres, 0 = no measurement
+//   DIR/<camera>/depth_m/NNNNNN.f32      raw float32 little-endian metres, row-major, W*H
+//   DIR/<camera>/truth_depth_m/NNNNNN.f32  exact depth (ground truth)
+//   DIR/<camera>/part_id/NNNNNN.png, person_id/NNNNNN.png   8-bit labels (ground truth)
+//   DIR/movie.avi                Poser-style movie of the first camera, true skeleton drawn
+//   DIR/contact_sheet.png        thumbnails of evenly spaced frames
+//
+// The folder appears whole or not at all: everything is written to a temporary sibling and
+// renamed at Finish(); a writer destroyed before Finish() removes its temporary folder.
+//
+// The sequence hash is SHA-256 over, per frame and camera in order, the raw bytes of colour,
+// depth, exact depth and label images, then the frame's ground-truth line; it does not depend
+// on the PNG encoder.
+#pragma once
+
+#include <fstream>
+#include <memory>
+#include <string>
+
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "sim/sequence/sha256.h"
+#include "sim/world.h"
+
+namespace posebench::sim {
+
+struct SequenceWriterOptions {
+  bool ground_truth = true;        ///< false: only what a sensor gives (posebench export)
+  bool movie = true;
+  cv::Size movie_size{320, 240};   ///< paper 004's Poser movies are 320x240
+  bool contact_sheet = true;
+  int contact_sheet_frames = 12;   ///< thumbnails on the sheet
+  int png_compression = 1;         ///< 0-9; 1 is fast and still about 2x smaller than raw
+  bool overwrite = false;          ///< replace an existing DIR (only at Finish)
+  std::string renderer_description;  ///< recorded in the manifest
+  std::string producer;              ///< posebench version string
+  bool IsValid(std::string* error) const;
+};
+
+class SequenceWriter {
+ public:
+  ~SequenceWriter();
+  /// Creates the temporary folder. Fails when DIR exists and overwrite is false.
+  static std::unique_ptr<SequenceWriter> Open(const std::string& dir, const Scenario& scenario,
+                                              const SequenceWriterOptions& options,
+                                              std::string* error);
+  bool Write(const WorldFrame& frame, std::string* error);
+  /// Writes the manifest, closes the movie and moves the folder into place.
+  bool Finish(std::string* error);
+  /// The hash so far (final after Finish).
+  const std::string& sequence_hash() const { return hash_; }
+
+ private:
+  SequenceWriter() = default;
+  std::string dir_, tmp_dir_;
+  Scenario scenario_;
+  SequenceWriterOptions options_;
+  Sha256 sha_;
+  std::string hash_;
+  int frames_written_ = 0;
+  bool finished_ = false;
+  cv::VideoWriter movie_;
+  std::vector<cv::Mat> thumbnails_;
+  std::vector<int> thumbnail_frames_;
+  std::string gt_path_;
+  std::unique_ptr<std::ofstream> gt_;
+};
+
+/// Draws a person's true 2D skeleton (bones between visible-or-not joints, joints coloured by
+/// visibility) onto an image; scale maps camera pixels to image pixels.
+void DrawSkeleton(const PersonView& view, double scale, cv::Mat* image);
+
+}  // namespace posebench::sim

@@ -1,0 +1,367 @@
+#include "sim/world.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "algorithms/common/random.h"
+#include "algorithms/common/rotation.h"
+#include "sim/avatar/avatar.h"
+#include "sim/avatar/avatar_preset.h"
+#include "sim/motion/bvh.h"
+#include "sim/motion/clips.h"
+#include "sim/motion/motion.h"
+#include "sim/scenario/rig.h"
+#include "sim/scene/props.h"
+#include "sim/sensors/depth_noise.h"
+#include "sim/sensors/rgb_noise.h"
+#include "sim/skinning.h"
+
+namespace posebench::sim {
+
+bool WorldOptions::IsValid(std::string* error) const {
+  if (max_frames < 0) {
+    *error = "max_frames must be >= 0";
+    return false;
+  }
+  return renderer.IsValid(error);
+}
+
+struct World::Impl {
+  Scenario scenario;
+  WorldOptions options;
+  std::unique_ptr<Renderer> renderer;
+
+  struct Person {
+    Avatar avatar;
+    std::unique_ptr<Motion> motion;
+    FloorPlacement placement;
+    MeshId mesh = -1;
+    SkinningMatrices skinning;
+  };
+  std::vector<Person> people;
+
+  struct Prop {
+    MeshId mesh = -1;
+    Eigen::Isometry3f T_world_prop = Eigen::Isometry3f::Identity();
+    // Articulated props: the door moves about a hinge.
+    bool is_door = false;
+    ArticulatedProp hinge;  // geometry of the hinge (meshes left empty)
+    std::vector<std::pair<double, double>> door_keys_deg;
+    bool casts_shadow = true;
+  };
+  std::vector<Prop> props;
+
+  struct Camera {
+    DepthNoiseModel depth_noise;
+    RgbNoiseOptions rgb_noise;
+    std::uint64_t depth_stream = 0;
+    std::uint64_t rgb_stream = 0;
+  };
+  std::vector<Camera> cameras;
+  std::vector<DrawItem> items;  // reused every frame
+
+  std::string Where(int line) const {
+    return scenario.source_path + (line > 0 ? ":" + std::to_string(line) : "");
+  }
+};
+
+namespace {
+
+Eigen::Isometry3f FloorTransform(const Eigen::Vector3d& position, double yaw_deg) {
+  Eigen::Isometry3f T = Eigen::Isometry3f::Identity();
+  T.linear() = Eigen::AngleAxisf(static_cast<float>(common::DegToRad(yaw_deg)), Eigen::Vector3f::UnitY())
+                   .toRotationMatrix();
+  T.translation() = position.cast<float>();
+  return T;
+}
+
+double DoorAngleDeg(const std::vector<std::pair<double, double>>& keys, double t) {
+  if (keys.empty()) return 0.0;
+  if (t <= keys.front().first) return keys.front().second;
+  for (std::size_t i = 1; i < keys.size(); ++i) {
+    if (t <= keys[i].first) {
+      const double span = keys[i].first - keys[i - 1].first;
+      const double w = span > 0 ? (t - keys[i - 1].first) / span : 1.0;
+      return keys[i - 1].second + w * (keys[i].second - keys[i - 1].second);
+    }
+  }
+  return keys.back().second;
+}
+
+std::unique_ptr<Motion> MakePersonMotion(const PersonSpec& spec, const Avatar& avatar,
+                                         std::uint64_t seed, int person_index,
+                                         const std::string& file, std::string* error) {
+  std::vector<std::unique_ptr<Motion>> parts;
+  std::vector<MotionSpec> motion = spec.motion;
+  if (motion.empty()) {
+    MotionSpec stand;
+    stand.clip = "stand";
+    stand.line = spec.line;
+    motion.push_back(stand);
+  }
+  for (std::size_t i = 0; i < motion.size(); ++i) {
+    const MotionSpec& m = motion[i];
+    const std::string where = file + ":" + std::to_string(m.line) + ": people[" +
+                              std::to_string(person_index) + "].motion[" + std::to_string(i) + "]: ";
+    std::string e;
+    std::unique_ptr<Motion> part;
+    if (!m.bvh_path.empty()) {
+      BvhSkeleton bvh;
+      if (!ParseBvh(m.bvh_path, &bvh, &e)) {
+        *error = where + e;
+        return nullptr;
+      }
+      BvhOptions o;
+      o.first_frame = m.first_frame;
+      o.last_frame = m.last_frame;
+      part = MakeBvhMotion(bvh, o, avatar.lengths, &e);
+    } else {
+      ClipParams p;
+      p.name = m.clip;
+      p.duration_s = m.duration_s;
+      if (m.speed_mps > 0) p.speed_mps = m.speed_mps;
+      p.angle_deg = m.angle_deg;
+      p.path_xz_m = m.path_xz_m;
+      p.side = m.side;
+      if (m.hold_s > 0) p.hold_s = m.hold_s;
+      p.seed = common::HashName("motion") ^ (seed + 0x9e37u * static_cast<std::uint64_t>(person_index + 1));
+      part = MakeClip(p, avatar.lengths, &e);
+    }
+    if (!part) {
+      *error = where + e;
+      return nullptr;
+    }
+    parts.push_back(std::move(part));
+  }
+  if (parts.size() == 1) return std::move(parts.front());
+  return MakeSequence(std::move(parts));
+}
+
+}  // namespace
+
+World::World(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+World::~World() = default;
+
+std::unique_ptr<World> World::Create(const Scenario& scenario, const WorldOptions& options,
+                                     std::string* error) {
+  if (!options.IsValid(error)) return nullptr;
+  auto impl = std::make_unique<Impl>();
+  impl->scenario = scenario;
+  impl->options = options;
+  for (const CameraSpec& c : scenario.cameras) {
+    std::string e;
+    if (!common::IsValid(c.model, &e)) {
+      *error = impl->Where(c.line) + ": camera '" + c.name + "': " + e;
+      return nullptr;
+    }
+  }
+  RendererOptions ro = options.renderer;
+  ro.shadows = ro.shadows && scenario.light.shadows;
+  impl->renderer = Renderer::Create(ro, error);
+  if (!impl->renderer) return nullptr;
+  Renderer& r = *impl->renderer;
+
+  for (std::size_t i = 0; i < scenario.people.size(); ++i) {
+    const PersonSpec& spec = scenario.people[i];
+    const AvatarPreset* preset = FindAvatarPreset(spec.preset);
+    if (!preset) {
+      std::string names;
+      for (const auto& p : AvatarPresets()) names += (names.empty() ? "" : ", ") + p.name;
+      *error = impl->Where(spec.line) + ": people[" + std::to_string(i) + "].preset: unknown preset '" +
+               spec.preset + "' (expected one of: " + names + ")";
+      return nullptr;
+    }
+    AvatarPreset chosen = *preset;
+    if (spec.body_overridden) chosen.body = spec.body;
+    std::string e;
+    if (!chosen.body.IsValid(&e)) {
+      *error = impl->Where(spec.line) + ": people[" + std::to_string(i) + "].body: " + e;
+      return nullptr;
+    }
+    Impl::Person person;
+    AvatarBuildSummary summary;
+    if (!BuildAvatar(chosen, AvatarMeshOptions{}, &person.avatar, &summary, &e)) {
+      *error = impl->Where(spec.line) + ": people[" + std::to_string(i) + "]: avatar: " + e;
+      return nullptr;
+    }
+    person.motion = MakePersonMotion(spec, person.avatar, scenario.seed, static_cast<int>(i),
+                                     scenario.source_path, error);
+    if (!person.motion) return nullptr;
+    person.placement.x_m = spec.start_x_m;
+    person.placement.z_m = spec.start_z_m;
+    person.placement.yaw_rad = common::DegToRad(spec.start_yaw_deg);
+    person.mesh = r.Upload(person.avatar.mesh);
+    impl->people.push_back(std::move(person));
+  }
+
+  // Room: floor, walls and clutter are rigid meshes like any prop.
+  auto add_rigid = [&](const Mesh& mesh, const Eigen::Isometry3f& T) {
+    Impl::Prop p;
+    p.mesh = r.Upload(mesh);
+    p.T_world_prop = T;
+    impl->props.push_back(std::move(p));
+  };
+  const RoomSpec& room = scenario.room;
+  if (room.floor) {
+    FloorOptions fo;
+    fo.size_x_m = room.size_m.x();
+    fo.size_z_m = room.size_m.z();
+    fo.seed = scenario.seed;
+    add_rigid(MakeFloor(fo), Eigen::Isometry3f::Identity());
+  }
+  if (room.walls) {
+    WallsOptions wo;
+    wo.size_x_m = room.size_m.x();
+    wo.size_z_m = room.size_m.z();
+    wo.height_m = room.size_m.y();
+    add_rigid(MakeWalls(wo), Eigen::Isometry3f::Identity());
+  }
+  if (room.clutter) {
+    // Dress the back wall (-Z), which a camera in front of the person sees behind them.
+    BackgroundClutterOptions co;
+    co.width_m = std::min(4.0, room.size_m.x() - 0.5);
+    co.height_m = std::min(2.5, room.size_m.y() - 0.1);
+    co.seed = scenario.seed;
+    Eigen::Isometry3f T = Eigen::Isometry3f::Identity();
+    T.translation() = Eigen::Vector3f(0.0f, 0.0f, static_cast<float>(-0.5 * room.size_m.z() + 0.005));
+    add_rigid(MakeBackgroundClutter(co), T);
+  }
+  for (std::size_t i = 0; i < scenario.props.size(); ++i) {
+    const PropSpec& spec = scenario.props[i];
+    PropMeshes meshes;
+    std::string e;
+    if (!MakeProp(spec.kind, spec.params, spec.color_rgb, &meshes, &e)) {
+      *error = impl->Where(spec.line) + ": props[" + std::to_string(i) + "]: " + e;
+      return nullptr;
+    }
+    const Eigen::Isometry3f T_world_prop = FloorTransform(spec.position_m, spec.yaw_deg);
+    for (std::size_t k = 0; k < meshes.parts.size(); ++k) {
+      Impl::Prop p;
+      p.mesh = r.Upload(meshes.parts[k].mesh);
+      p.T_world_prop = T_world_prop * meshes.parts[k].T_prop_part;
+      if (meshes.door_part && static_cast<int>(k) == *meshes.door_part) {
+        p.T_world_prop = T_world_prop;
+        p.is_door = true;
+        p.hinge = meshes.hinge;
+        p.hinge.body = Mesh{};
+        p.hinge.door = Mesh{};
+        p.door_keys_deg = spec.door_keys_deg;
+      }
+      impl->props.push_back(std::move(p));
+    }
+  }
+
+  for (const CameraSpec& c : scenario.cameras) {
+    DepthNoiseOptions dn;
+    dn.enabled = c.sensor.depth_noise;
+    RgbNoiseOptions rn;
+    rn.enabled = c.sensor.rgb_noise;
+    rn.exposure_gain = c.sensor.exposure_gain;
+    // One stream per camera and purpose, re-seeded per frame: frame i's noise does not depend
+    // on which frames were rendered before it.
+    Impl::Camera cam{DepthNoiseModel(dn), rn, common::HashName("depth_noise/" + c.name),
+                     common::HashName("rgb_noise/" + c.name)};
+    impl->cameras.push_back(std::move(cam));
+  }
+  return std::unique_ptr<World>(new World(std::move(impl)));
+}
+
+const Scenario& World::scenario() const { return impl_->scenario; }
+
+int World::NumFrames() const {
+  const int n = impl_->scenario.frames;
+  return impl_->options.max_frames > 0 ? std::min(n, impl_->options.max_frames) : n;
+}
+
+std::string World::RendererDescription() const { return impl_->renderer->Description(); }
+
+void World::RenderFrame(int index, WorldFrame* out) {
+  Impl& w = *impl_;
+  const Scenario& s = w.scenario;
+  const double t = s.TimeS(index);
+  out->index = index;
+  out->time_s = t;
+  out->people.resize(w.people.size());
+  out->cameras.resize(s.cameras.size());
+
+  std::vector<common::SkeletonState> states(w.people.size());
+  Eigen::Vector3f people_center = Eigen::Vector3f::Zero();
+  for (std::size_t i = 0; i < w.people.size(); ++i) {
+    Impl::Person& p = w.people[i];
+    const common::BodyPose pose = ApplyPlacement(p.placement, p.motion->Sample(t));
+    states[i] = common::ForwardKinematics(p.avatar.skeleton, pose);
+    p.skinning = ComputeSkinningMatrices(p.avatar.skeleton, p.avatar.rest_root_height_m, states[i]);
+    out->people[i] = MakePersonTruth(static_cast<int>(i) + 1, pose, states[i], p.avatar.rest_root_height_m);
+    people_center += states[i].Position(common::Joint::kHumanoidRoot).cast<float>();
+  }
+  if (!w.people.empty()) people_center /= static_cast<float>(w.people.size());
+
+  w.items.clear();
+  for (const Impl::Prop& p : w.props) {
+    DrawItem item;
+    item.mesh = p.mesh;
+    item.T_world_mesh = p.T_world_prop;
+    if (p.is_door) {
+      const float a = static_cast<float>(common::DegToRad(DoorAngleDeg(p.door_keys_deg, t)));
+      item.T_world_mesh = p.T_world_prop * p.hinge.T_body_door(a);
+    }
+    item.casts_shadow = p.casts_shadow;
+    w.items.push_back(item);
+  }
+  for (std::size_t i = 0; i < w.people.size(); ++i) {
+    DrawItem item;
+    item.mesh = w.people[i].mesh;
+    item.skinning = &w.people[i].skinning;
+    item.person_id = static_cast<std::uint8_t>(i + 1);
+    w.items.push_back(item);
+  }
+
+  // Light, with scripted changes: each change ramps linearly to its scales.
+  double ambient_scale = 1.0, directional_scale = 1.0;
+  for (const LightChange& c : s.light.changes) {
+    if (t < c.time_s) continue;
+    const double u = c.ramp_s > 0 ? std::min(1.0, (t - c.time_s) / c.ramp_s) : 1.0;
+    ambient_scale += u * (c.ambient_scale - ambient_scale);
+    directional_scale += u * (c.directional_scale - directional_scale);
+  }
+  Lighting light;
+  light.ambient_rgb = (s.light.ambient_rgb * ambient_scale).cast<float>();
+  light.directional_rgb = (s.light.directional_rgb * directional_scale).cast<float>();
+  light.direction_to_light_world = s.light.direction_to_light.normalized().cast<float>();
+  light.shadow_center_world = Eigen::Vector3f(people_center.x(), 0.8f, people_center.z());
+  light.shadow_radius_m = 3.0f;
+
+  for (std::size_t ci = 0; ci < s.cameras.size(); ++ci) {
+    const CameraSpec& spec = s.cameras[ci];
+    CameraFrame& cf = out->cameras[ci];
+    cf.name = spec.name;
+    cf.model = spec.model;
+    cf.T_world_camera = CameraPoseAt(spec, t);
+    cf.tilt_rad = TiltAt(spec, t);
+    w.renderer->Render(w.items, light, spec.model, cf.T_world_camera, &cf.exact);
+    cf.exact.bgr.copyTo(cf.bgr);
+    Impl::Camera& sensor = w.cameras[ci];
+    common::Random rgb_rng(s.seed ^ (0x9e3779b97f4a7c15ULL * static_cast<std::uint64_t>(index + 1)),
+                           sensor.rgb_stream);
+    ApplyRgbNoise(sensor.rgb_noise, &rgb_rng, &cf.bgr);
+    if (spec.sensor.depth && std::holds_alternative<common::PinholeCamera>(spec.model)) {
+      cf.exact.depth_m.copyTo(cf.depth_m);
+      common::Random depth_rng(s.seed ^ (0x9e3779b97f4a7c15ULL * static_cast<std::uint64_t>(index + 1)),
+                               sensor.depth_stream);
+      sensor.depth_noise.Apply(std::get<common::PinholeCamera>(spec.model), &depth_rng, &cf.depth_m);
+    } else {
+      cf.depth_m.release();
+    }
+  }
+  for (std::size_t i = 0; i < w.people.size(); ++i) {
+    PersonTruth& truth = out->people[i];
+    truth.views.resize(s.cameras.size());
+    for (std::size_t ci = 0; ci < s.cameras.size(); ++ci) {
+      const CameraFrame& cf = out->cameras[ci];
+      truth.views[ci] = MakePersonView(truth, states[i], cf.model, cf.T_world_camera, cf.exact.depth_m,
+                                       cf.exact.part_id, cf.exact.person_id);
+    }
+  }
+}
+
+}  // namespace posebench::sim

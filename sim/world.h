@@ -1,0 +1,68 @@
+// The simulated world of one scenario: people (avatar + motion), props, room, light, cameras
+// and sensors. For a frame it renders every camera and computes the exact ground truth.
+//
+// Ownership: a World owns its avatars, motions, prop meshes and the renderer it draws with
+// (one GL context). It is not thread-safe; use one World per thread.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+
+#include "algorithms/common/camera.h"
+#include "sim/ground_truth.h"
+#include "sim/render/renderer.h"
+#include "sim/scenario/scenario.h"
+
+namespace posebench::sim {
+
+struct WorldOptions {
+  RendererOptions renderer;      ///< backend, shadows, clip planes
+  int max_frames = 0;            ///< > 0: render at most this many frames of the scenario
+  bool IsValid(std::string* error) const;
+};
+
+/// One camera's output for a frame: what its sensor gives, and the exact render behind it.
+struct CameraFrame {
+  std::string name;
+  common::CameraModel model;
+  Eigen::Isometry3d T_world_camera = Eigen::Isometry3d::Identity();
+  double tilt_rad = 0.0;         ///< tilting head's angle at this frame (0 for other rigs)
+  RenderedFrame exact;           ///< noise-free colour, depth and labels
+  cv::Mat bgr;                   ///< observation: colour with sensor noise (CV_8UC3)
+  cv::Mat depth_m;               ///< observation: depth with sensor noise (CV_32F), or empty
+};
+
+struct WorldFrame {
+  int index = 0;
+  double time_s = 0.0;
+  std::vector<CameraFrame> cameras;   ///< in scenario order
+  std::vector<PersonTruth> people;    ///< in scenario order; person_id = index + 1
+};
+
+class World {
+ public:
+  ~World();
+  /// Builds avatars, motions and props and starts the renderer. Errors name the scenario file,
+  /// line and what was wrong (an unknown preset, clip or prop kind, a BVH that does not parse).
+  static std::unique_ptr<World> Create(const Scenario& scenario, const WorldOptions& options,
+                                       std::string* error);
+
+  const Scenario& scenario() const;
+  int NumFrames() const;
+  /// The renderer's description (backend, GL vendor, renderer, version): hashes are comparable
+  /// only between equal descriptions.
+  std::string RendererDescription() const;
+  /// Renders frame `index` (0-based) into out, reusing its buffers.
+  void RenderFrame(int index, WorldFrame* out);
+
+ private:
+  struct Impl;
+  explicit World(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace posebench::sim

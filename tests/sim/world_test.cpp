@@ -1,0 +1,198 @@
+#include "sim/world.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "sim/avatar/avatar.h"
+#include "sim/avatar/avatar_preset.h"
+#include "sim/sequence/ground_truth_json.h"
+#include "sim/sequence/sha256.h"
+#include "sim/skinning.h"
+
+namespace posebench::sim {
+namespace {
+
+using common::Index;
+using common::Joint;
+
+constexpr const char* kScenario = R"(
+name: world_test
+fps: 15
+frames: 4
+seed: 5
+room: {floor: true, walls: false, clutter: false}
+people:
+  - preset: default
+    motion: [{clip: wave, side: right, duration_s: 2}]
+cameras:
+  - name: cam
+    model: pinhole
+    width_px: 320
+    height_px: 240
+    hfov_deg: 55
+    position_m: [0.3, 1.2, 2.6]
+    look_at_m: [0.0, 1.0, 0.0]
+    sensor: {depth_noise: false, rgb_noise: false}
+)";
+
+std::unique_ptr<World> MakeWorld(const std::string& yaml, GlBackend backend, std::string* error) {
+  Scenario s;
+  if (!ParseScenario(yaml, "world_test.yaml", &s, error)) return nullptr;
+  WorldOptions o;
+  o.renderer.backend = backend;
+  return World::Create(s, o, error);
+}
+
+std::string HashFrames(World* world) {
+  Sha256 sha;
+  WorldFrame f;
+  for (int i = 0; i < world->NumFrames(); ++i) {
+    world->RenderFrame(i, &f);
+    for (const auto& c : f.cameras) {
+      for (const cv::Mat* m : {&c.bgr, &c.depth_m, &c.exact.part_id, &c.exact.person_id}) {
+        if (!m->empty()) sha.Update(m->data, m->total() * m->elemSize());
+      }
+    }
+    sha.Update(FrameTruthToJson(f).dump());
+  }
+  return sha.HexDigest();
+}
+
+// Möller-Trumbore: the nearest hit along a ray, or infinity.
+double RayMesh(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const std::vector<Eigen::Vector3f>& p,
+               const std::vector<std::uint32_t>& idx) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t t = 0; t + 2 < idx.size(); t += 3) {
+    const Eigen::Vector3d a = p[idx[t]].cast<double>(), b = p[idx[t + 1]].cast<double>(),
+                          c = p[idx[t + 2]].cast<double>();
+    const Eigen::Vector3d e1 = b - a, e2 = c - a, h = d.cross(e2);
+    const double det = e1.dot(h);
+    if (std::abs(det) < 1e-14) continue;
+    const Eigen::Vector3d s = o - a;
+    const double u = s.dot(h) / det;
+    if (u < 0 || u > 1) continue;
+    const Eigen::Vector3d q = s.cross(e1);
+    const double v = d.dot(q) / det;
+    if (v < 0 || u + v > 1) continue;
+    const double dist = e2.dot(q) / det;
+    if (dist > 1e-6 && dist < best) best = dist;
+  }
+  return best;
+}
+
+TEST(WorldTest, SameScenarioTwiceGivesIdenticalFramesAndTruth) {
+  std::string error;
+  auto a = MakeWorld(kScenario, GlBackend::kAuto, &error);
+  ASSERT_TRUE(a) << error;
+  auto b = MakeWorld(kScenario, GlBackend::kAuto, &error);
+  ASSERT_TRUE(b) << error;
+  EXPECT_EQ(HashFrames(a.get()), HashFrames(b.get()));
+}
+
+TEST(WorldTest, EglAndOsMesaGiveByteIdenticalFrames) {
+  std::string error;
+  auto egl = MakeWorld(kScenario, GlBackend::kEgl, &error);
+  if (!egl) GTEST_SKIP() << "EGL unavailable: " << error;
+  auto osmesa = MakeWorld(kScenario, GlBackend::kOsMesa, &error);
+  if (!osmesa) GTEST_SKIP() << "OSMesa unavailable: " << error;
+  EXPECT_EQ(HashFrames(egl.get()), HashFrames(osmesa.get()));
+}
+
+TEST(WorldTest, RenderedDepthAtJointPixelsEqualsRayCastSurfaceDepth) {
+  std::string error;
+  auto world = MakeWorld(kScenario, GlBackend::kAuto, &error);
+  ASSERT_TRUE(world) << error;
+  WorldFrame f;
+  world->RenderFrame(2, &f);
+  ASSERT_EQ(f.people.size(), 1u);
+  const CameraFrame& cam = f.cameras[0];
+  const auto& pinhole = std::get<common::PinholeCamera>(cam.model);
+
+  // Independent surface: the same avatar skinned on the CPU and ray-cast.
+  const AvatarPreset* preset = FindAvatarPreset("default");
+  ASSERT_NE(preset, nullptr);
+  Avatar avatar;
+  AvatarBuildSummary summary;
+  ASSERT_TRUE(BuildAvatar(*preset, AvatarMeshOptions{}, &avatar, &summary, &error)) << error;
+  const common::SkeletonState state = common::ForwardKinematics(avatar.skeleton, f.people[0].pose);
+  const SkinningMatrices m = ComputeSkinningMatrices(avatar.skeleton, avatar.rest_root_height_m, state);
+  std::vector<Eigen::Vector3f> positions, normals;
+  SkinMesh(avatar.mesh, m, &positions, &normals);
+
+  int checked = 0;
+  for (Joint j : {Joint::kHumanoidRoot, Joint::kVl5, Joint::kVc7, Joint::kSkullbase, Joint::kLHip,
+                  Joint::kRHip, Joint::kLKnee, Joint::kRKnee, Joint::kLShoulder}) {
+    const PersonView& v = f.people[0].views[0];
+    if (!v.visible[Index(j)]) continue;
+    const int u = static_cast<int>(std::lround(v.joints_px[Index(j)].x()));
+    const int r = static_cast<int>(std::lround(v.joints_px[Index(j)].y()));
+    // Only pixels well inside the person: at a silhouette edge one pixel can belong to either side.
+    bool interior = true;
+    for (int dy = -2; dy <= 2; ++dy)
+      for (int dx = -2; dx <= 2; ++dx) interior &= cam.exact.person_id.at<std::uint8_t>(r + dy, u + dx) == 1;
+    if (!interior) continue;
+    const Eigen::Vector3d ray_cam = pinhole.Unproject(Eigen::Vector2d(u, r));
+    const Eigen::Vector3d o = cam.T_world_camera.translation();
+    const Eigen::Vector3d d = (cam.T_world_camera.linear() * ray_cam).normalized();
+    const double dist = RayMesh(o, d, positions, avatar.mesh.indices);
+    ASSERT_TRUE(std::isfinite(dist)) << common::JointName(j);
+    const double expected_z = dist * d.dot(cam.T_world_camera.linear().col(2));
+    // 1 mm, as the issue asks; float32 depth and vertex positions are good to ~0.05 mm here.
+    EXPECT_NEAR(cam.exact.depth_m.at<float>(r, u), expected_z, 1e-3) << common::JointName(j);
+    ++checked;
+  }
+  EXPECT_GE(checked, 5);
+}
+
+TEST(WorldTest, LabelMasksAgreeWithProjectedJoints) {
+  std::string error;
+  auto world = MakeWorld(kScenario, GlBackend::kAuto, &error);
+  ASSERT_TRUE(world) << error;
+  WorldFrame f;
+  world->RenderFrame(0, &f);
+  const CameraFrame& cam = f.cameras[0];
+  const PersonTruth& p = f.people[0];
+  const PersonView& v = p.views[0];
+  int visible = 0;
+  for (int j = 0; j < common::kNumJoints; ++j) {
+    if (!v.visible[j]) continue;
+    ++visible;
+    const int u = static_cast<int>(std::lround(v.joints_px[j].x()));
+    const int r = static_cast<int>(std::lround(v.joints_px[j].y()));
+    // Within a pixel of a visible joint the person's own label must appear.
+    bool found = false;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) found |= cam.exact.person_id.at<std::uint8_t>(r + dy, u + dx) == 1;
+    EXPECT_TRUE(found) << common::JointName(static_cast<Joint>(j));
+  }
+  EXPECT_GE(visible, 12);  // standing, facing the camera
+  // Mid-shank and mid-thigh pixels carry their segment's part id.
+  const auto mid_label = [&](Joint a, Joint b) {
+    const Eigen::Vector3d mid = 0.5 * (p.joints_world_m[Index(a)] + p.joints_world_m[Index(b)]);
+    const auto uv = common::Project(cam.model, cam.T_world_camera.inverse() * mid);
+    return cam.exact.part_id.at<std::uint8_t>(static_cast<int>(std::lround(uv->y())),
+                                              static_cast<int>(std::lround(uv->x())));
+  };
+  EXPECT_EQ(mid_label(Joint::kLKnee, Joint::kLAnkle), Index(common::Segment::kLLowerLeg));
+  EXPECT_EQ(mid_label(Joint::kRHip, Joint::kRKnee), Index(common::Segment::kRUpperLeg));
+  EXPECT_GT(v.mask_pixels, 1000);
+  EXPECT_GT(v.face_box.area(), 0);  // facing the camera
+  EXPECT_EQ(p.posture, Posture::kStanding);
+  EXPECT_NEAR(v.torso_yaw_rad, 0.0, 0.2);  // facing a camera 0.3 m to the side at 2.6 m
+}
+
+TEST(WorldTest, UnknownPresetClipAndPropAreNamedWithTheirLine) {
+  std::string error;
+  EXPECT_FALSE(MakeWorld("people:\n  - preset: giant\n", GlBackend::kAuto, &error));
+  EXPECT_NE(error.find("world_test.yaml:2"), std::string::npos) << error;
+  EXPECT_NE(error.find("'giant'"), std::string::npos) << error;
+  EXPECT_FALSE(MakeWorld("people:\n  - motion:\n      - {clip: moonwalk}\n", GlBackend::kAuto, &error));
+  EXPECT_NE(error.find("world_test.yaml:3"), std::string::npos) << error;
+  EXPECT_NE(error.find("moonwalk"), std::string::npos) << error;
+  EXPECT_FALSE(MakeWorld("props:\n  - {kind: piano}\n", GlBackend::kAuto, &error));
+  EXPECT_NE(error.find("piano"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace posebench::sim
