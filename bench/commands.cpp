@@ -5,9 +5,14 @@
 #include <filesystem>
 #include <iostream>
 
+#include <thread>
+
 #include "bench/args.h"
+#include "bench/handoff.h"
 #include "bench/progress.h"
 #include "bench/version.h"
+#include "sim/avatar/avatar.h"
+#include "sim/avatar/avatar_io.h"
 #include "sim/avatar/avatar_preset.h"
 #include "sim/motion/clips.h"
 #include "sim/scenario/scenario.h"
@@ -31,6 +36,8 @@ commands:
   render SCENARIO|SUITE --out DIR   render a scenario, or every scenario of a suite, to
                                     sequence folders (images, depth, labels, ground truth,
                                     calibration, movie, contact sheet)
+  avatar PRESET --out FILE.glb      export a preset's rigged, textured avatar as glTF
+                                    (.glb or .gltf; Blender and three.js read it)
   list presets|clips|props          the names a scenario file may use
   version                           posebench's version and the renderer it starts
   help [COMMAND]                    this text, or a command's options
@@ -55,6 +62,14 @@ options:
   --no-ground-truth   write only what a sensor gives (no labels, truth, or skeleton overlay)
   --movie-size WxH    movie frame size (default 320x240, as paper 004's Poser movies)
   --quiet             no progress bar
+)";
+
+constexpr const char* kAvatarHelp = R"(usage: posebench avatar PRESET --out FILE.glb|FILE.gltf
+
+Builds the preset's avatar (the same mesh the renderer draws) and writes it as glTF 2.0: the 17
+H-anim joints as a skin, joint weights, vertex colours, the clothing texture, part ids as the
+_PART_ID attribute and the body parameters in extras. A scenario can use the file (or any rig
+assimp reads) with people[].mesh_file. `posebench list presets` lists the presets.
 )";
 
 constexpr const char* kListHelp = R"(usage: posebench list presets|clips|props
@@ -96,16 +111,35 @@ int RenderOne(const std::string& scenario_path, const std::string& out_dir, cons
     return 2;
   }
   ProgressBar bar("render " + scenario.name, frames, !args.Flag("quiet"));
-  sim::WorldFrame frame;
   const auto start = std::chrono::steady_clock::now();
-  for (int i = 0; i < frames; ++i) {
-    world->RenderFrame(i, &frame);
-    if (!writer->Write(frame, &error)) {
-      bar.Finish();
-      std::fprintf(stderr, "posebench render: %s\n", error.c_str());
-      return 1;
+  // Render on this thread and encode + write on another: the 2 cores overlap. Frames are
+  // written in order, so the output does not depend on the timing.
+  Handoff<sim::WorldFrame> handoff(2);
+  std::string write_error;
+  std::thread consumer([&] {
+    int done = 0;
+    while (sim::WorldFrame* f = handoff.AcquireReady()) {
+      const bool ok = writer->Write(*f, &write_error);
+      handoff.Release(f);
+      if (!ok) {
+        handoff.Abort();
+        return;
+      }
+      bar.Update(++done);
     }
-    bar.Update(i + 1);
+  });
+  for (int i = 0; i < frames; ++i) {
+    sim::WorldFrame* f = handoff.AcquireFree();
+    if (!f) break;
+    world->RenderFrame(i, f);
+    handoff.Publish(f);
+  }
+  handoff.Close();
+  consumer.join();
+  if (!write_error.empty()) {
+    bar.Finish();
+    std::fprintf(stderr, "posebench render: %s\n", write_error.c_str());
+    return 1;
   }
   bar.Finish();
   if (!writer->Finish(&error)) {
@@ -184,6 +218,35 @@ int Render(const std::vector<std::string>& argv) {
   return 0;
 }
 
+int ExportAvatar(const std::vector<std::string>& argv) {
+  Args args(argv, {"help"}, {"out"});
+  if (!args.ok()) return Usage(args.error(), kAvatarHelp);
+  if (args.Flag("help")) {
+    std::fputs(kAvatarHelp, stdout);
+    return 0;
+  }
+  if (args.positional().size() != 1) return Usage("avatar takes one PRESET", kAvatarHelp);
+  const auto out = args.Option("out");
+  if (!out) return Usage("avatar needs --out FILE.glb", kAvatarHelp);
+  const sim::AvatarPreset* preset = sim::FindAvatarPreset(args.positional()[0]);
+  if (!preset) {
+    return Usage("unknown preset '" + args.positional()[0] + "' (expected one of: " +
+                     sim::AvatarPresetNames() + ")",
+                 kAvatarHelp);
+  }
+  sim::Avatar avatar;
+  sim::AvatarBuildSummary summary;
+  std::string error;
+  if (!sim::BuildAvatar(*preset, sim::AvatarMeshOptions{}, &avatar, &summary, &error) ||
+      !sim::SaveAvatarGltf(avatar, *out, &error)) {
+    std::fprintf(stderr, "posebench avatar: %s\n", error.c_str());
+    return 1;
+  }
+  std::printf("%s: %d vertices, %d triangles, %s -> %s\n", preset->name.c_str(), summary.vertices,
+              summary.triangles, summary.closed ? "closed" : "NOT closed", out->c_str());
+  return 0;
+}
+
 int List(const std::vector<std::string>& argv) {
   if (argv.size() != 1) return Usage("list takes one of presets, clips, props", kListHelp);
   if (argv[0] == "presets") {
@@ -225,6 +288,8 @@ int RunCommandLine(const std::vector<std::string>& args) {
   if (cmd == "help" || cmd == "--help" || cmd == "-h") {
     if (!rest.empty() && rest[0] == "render") {
       std::fputs(kRenderHelp, stdout);
+    } else if (!rest.empty() && rest[0] == "avatar") {
+      std::fputs(kAvatarHelp, stdout);
     } else if (!rest.empty() && rest[0] == "list") {
       std::fputs(kListHelp, stdout);
     } else {
@@ -233,6 +298,7 @@ int RunCommandLine(const std::vector<std::string>& args) {
     return 0;
   }
   if (cmd == "render") return Render(rest);
+  if (cmd == "avatar") return ExportAvatar(rest);
   if (cmd == "list") return List(rest);
   if (cmd == "version" || cmd == "--version") return Version();
   return Usage("unknown command '" + cmd + "'", kMainHelp);

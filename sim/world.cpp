@@ -6,6 +6,7 @@
 #include "algorithms/common/random.h"
 #include "algorithms/common/rotation.h"
 #include "sim/avatar/avatar.h"
+#include "sim/avatar/avatar_io.h"
 #include "sim/avatar/avatar_preset.h"
 #include "sim/motion/bvh.h"
 #include "sim/motion/clips.h"
@@ -165,10 +166,8 @@ std::unique_ptr<World> World::Create(const Scenario& scenario, const WorldOption
     const PersonSpec& spec = scenario.people[i];
     const AvatarPreset* preset = FindAvatarPreset(spec.preset);
     if (!preset) {
-      std::string names;
-      for (const auto& p : AvatarPresets()) names += (names.empty() ? "" : ", ") + p.name;
       *error = impl->Where(spec.line) + ": people[" + std::to_string(i) + "].preset: unknown preset '" +
-               spec.preset + "' (expected one of: " + names + ")";
+               spec.preset + "' (expected one of: " + AvatarPresetNames() + ")";
       return nullptr;
     }
     AvatarPreset chosen = *preset;
@@ -179,10 +178,20 @@ std::unique_ptr<World> World::Create(const Scenario& scenario, const WorldOption
       return nullptr;
     }
     Impl::Person person;
-    AvatarBuildSummary summary;
-    if (!BuildAvatar(chosen, AvatarMeshOptions{}, &person.avatar, &summary, &e)) {
-      *error = impl->Where(spec.line) + ": people[" + std::to_string(i) + "]: avatar: " + e;
-      return nullptr;
+    if (spec.mesh_file.empty()) {
+      AvatarBuildSummary summary;
+      if (!BuildAvatar(chosen, AvatarMeshOptions{}, &person.avatar, &summary, &e)) {
+        *error = impl->Where(spec.line) + ": people[" + std::to_string(i) + "]: avatar: " + e;
+        return nullptr;
+      }
+    } else {
+      // posebench's own glTF keeps part ids and body parameters; any other rig goes through assimp.
+      std::string gltf_error;
+      if (!LoadAvatarGltf(spec.mesh_file, &person.avatar, &gltf_error) &&
+          !LoadRiggedMeshAssimp(spec.mesh_file, chosen.body, &person.avatar, &e)) {
+        *error = impl->Where(spec.line) + ": people[" + std::to_string(i) + "].mesh_file: " + e;
+        return nullptr;
+      }
     }
     person.motion = MakePersonMotion(spec, person.avatar, scenario.seed, static_cast<int>(i),
                                      scenario.source_path, error);

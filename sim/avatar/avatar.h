@@ -23,7 +23,8 @@ namespace posebench::sim {
 
 struct AvatarMeshOptions {
   /// Marching-cubes cell edge in metres. 0 = automatic: stature (g * H) / 110, which gives about
-  /// 18k triangles for the default body (times s for others); smaller cells give more triangles (quadratically).
+  /// 18k triangles for the default body and about s times that for others; smaller cells give
+  /// quadratically more triangles.
   double voxel_m = 0.0;
   /// Taubin (lambda = 0.5, mu = -0.53) smoothing passes after polygonisation; each pass removes
   /// marching-cubes terracing without shrinking the body. 0 keeps the raw iso-surface.

@@ -7,7 +7,7 @@
 #include <cstring>
 #include <utility>
 
-#include <opencv2/imgproc.hpp>
+#include <opencv2/imgproc.hpp>  // cvtColor for texture upload only
 
 #include "sim/render/camera_lut.h"
 #include "sim/render/gl_api.h"
@@ -740,12 +740,23 @@ class GlRenderer final : public Renderer {
       return d >= 1.0f ? 0.0f : nf / (f - d * fmn);
     };
     if (direct) {
-      cv::cvtColor(rgba_, out->bgr, cv::COLOR_RGBA2BGR);
-      cv::Mat planes[2] = {out->part_id, out->person_id};
-      cv::split(labels_, planes);
+      // One fused pass (no OpenCV calls, which would fan out to OpenCV's thread pool and
+      // compete with the second renderer on the other core).
+      const std::uint8_t* rgba = rgba_.data;
+      const std::uint8_t* lab = labels_.data;
+      std::uint8_t* bgr = out->bgr.data;
+      std::uint8_t* part = out->part_id.data;
+      std::uint8_t* person = out->person_id.data;
       float* z = out->depth_m.ptr<float>();
       const std::size_t count = static_cast<std::size_t>(w) * h;
-      for (std::size_t i = 0; i < count; ++i) z[i] = linear(z[i]);
+      for (std::size_t i = 0; i < count; ++i) {
+        bgr[3 * i] = rgba[4 * i + 2];
+        bgr[3 * i + 1] = rgba[4 * i + 1];
+        bgr[3 * i + 2] = rgba[4 * i];
+        part[i] = lab[2 * i];
+        person[i] = lab[2 * i + 1];
+        z[i] = linear(z[i]);
+      }
       return;
     }
     const std::int32_t* src = lut.source_index.data();

@@ -362,6 +362,10 @@ void ParseRoot(const YAML::Node& root, const std::string& path, Scenario* s) {
       p.line = pm.Line();
       p.preset = pm.String("preset", "default");
       ParseBody(pm, &p);
+      if (pm.Has("mesh_file")) {
+        p.mesh_file = ResolveDataFile(pm.String("mesh_file", ""), path,
+                                      Where(path, pm.Node("mesh_file")) + ": " + ctx + ".mesh_file");
+      }
       if (YAML::Node st = pm.Node("start")) {
         Map sm(st, path, ctx + ".start");
         p.start_x_m = sm.Number("x_m", 0.0, -50, 50);

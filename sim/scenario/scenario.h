@@ -39,6 +39,10 @@ struct PersonSpec {
   std::string preset = "default";   ///< an avatar preset (`posebench list presets`)
   common::Anthropometry body;        ///< the preset's, with the file's overrides applied
   bool body_overridden = false;
+  /// A rigged mesh to use instead of the preset's generated body: a glTF written by
+  /// `posebench avatar`, or any rig assimp reads (FBX, DAE, glTF, ...) with H-anim, Mixamo or
+  /// BVH-style bone names. Resolved like BVH paths; empty = generate from the preset.
+  std::string mesh_file;
   double start_x_m = 0.0;            ///< placement on the floor (world x, z) and heading
   double start_z_m = 0.0;
   double start_yaw_deg = 0.0;        ///< 0 = facing world +Z

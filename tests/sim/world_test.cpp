@@ -3,8 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <filesystem>
+
+#include <unistd.h>
 
 #include "sim/avatar/avatar.h"
+#include "sim/avatar/avatar_io.h"
 #include "sim/avatar/avatar_preset.h"
 #include "sim/sequence/ground_truth_json.h"
 #include "sim/sequence/sha256.h"
@@ -192,6 +196,39 @@ TEST(WorldTest, UnknownPresetClipAndPropAreNamedWithTheirLine) {
   EXPECT_NE(error.find("moonwalk"), std::string::npos) << error;
   EXPECT_FALSE(MakeWorld("props:\n  - {kind: piano}\n", GlBackend::kAuto, &error));
   EXPECT_NE(error.find("piano"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace posebench::sim
+
+namespace posebench::sim {
+namespace {
+
+TEST(WorldTest, PersonFromAnExportedGltfRendersLikeThePreset) {
+  const AvatarPreset* preset = FindAvatarPreset("female_p50");
+  ASSERT_NE(preset, nullptr);
+  Avatar avatar;
+  AvatarBuildSummary summary;
+  std::string error;
+  ASSERT_TRUE(BuildAvatar(*preset, AvatarMeshOptions{}, &avatar, &summary, &error)) << error;
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("posebench_world_avatar_" + std::to_string(::getpid()) + ".glb")).string();
+  ASSERT_TRUE(SaveAvatarGltf(avatar, path, &error)) << error;
+  const std::string base = std::string(kScenario).replace(std::string(kScenario).find("preset: default"),
+                                                          15, "preset: female_p50");
+  std::string with_file = base;
+  with_file.replace(with_file.find("preset: female_p50"), 18, "preset: female_p50\n    mesh_file: " + path);
+  auto from_preset = MakeWorld(base, GlBackend::kAuto, &error);
+  ASSERT_TRUE(from_preset) << error;
+  auto from_file = MakeWorld(with_file, GlBackend::kAuto, &error);
+  ASSERT_TRUE(from_file) << error;
+  WorldFrame a, b;
+  from_preset->RenderFrame(1, &a);
+  from_file->RenderFrame(1, &b);
+  // The glTF round trip keeps positions exactly, so the person's pixels are the same.
+  EXPECT_EQ(cv::countNonZero(a.cameras[0].exact.person_id != b.cameras[0].exact.person_id), 0);
+  EXPECT_GT(b.people[0].views[0].mask_pixels, 1000);
+  std::filesystem::remove(path);
 }
 
 }  // namespace
