@@ -146,8 +146,10 @@ Eigen::Isometry3d LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& targ
 }
 
 void RunRenderBenchmark(benchmark::State& state, const common::CameraModel& camera,
-                        const Eigen::Isometry3d& T_world_camera, const char* dump_name) {
+                        const Eigen::Isometry3d& T_world_camera, const char* dump_name,
+                        bool shadows = true) {
   RendererOptions options;
+  options.shadows = shadows;
   std::string error;
   std::unique_ptr<Renderer> renderer = Renderer::Create(options, &error);
   if (!renderer) {
@@ -171,7 +173,7 @@ void RunRenderBenchmark(benchmark::State& state, const common::CameraModel& came
   common::BodyPose pose = RestPose(figure.root_height);
   pose.root_rotation = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitY());
   long frame_index = 0;
-  for (auto _ : state) {
+  auto pose_frame = [&] {
     // A walking-like pose change per frame, so skinning and shadows are really recomputed.
     const double phase = 0.1 * static_cast<double>(frame_index++);
     pose[common::Dof::kLShoulderFlexion] = 0.6 * std::sin(phase);
@@ -184,6 +186,11 @@ void RunRenderBenchmark(benchmark::State& state, const common::CameraModel& came
     bones = ComputeSkinningMatrices(figure.model, figure.root_height,
                                     common::ForwardKinematics(figure.model, pose));
     renderer->Render(items, lighting, camera, T_world_camera, &frame);
+  };
+  // Untimed: the first frames compile llvmpipe's shader variants and build the camera table.
+  for (int i = 0; i < 5; ++i) pose_frame();
+  for (auto _ : state) {
+    pose_frame();
     benchmark::DoNotOptimize(frame.bgr.data);
   }
   state.SetItemsProcessed(state.iterations());
@@ -191,6 +198,9 @@ void RunRenderBenchmark(benchmark::State& state, const common::CameraModel& came
       static_cast<double>(figure.mesh.NumTriangles() + floor.NumTriangles());
   state.SetLabel(renderer->Description());
   if (const char* dir = std::getenv("POSEBENCH_RENDER_BENCH_DUMP"); dir && *dir) {
+    // A fixed frame, whatever the iteration count, so dumps of two runs can be compared.
+    frame_index = 0;
+    pose_frame();
     const std::string base = std::string(dir) + "/" + dump_name;
     cv::imwrite(base + "_bgr.png", frame.bgr);
     cv::Mat labels;
@@ -219,7 +229,14 @@ void BM_RenderFisheye640x480(benchmark::State& state) {
                      "fisheye640");
 }
 
+// For reference: what the shadow pass costs (the figure is drawn twice with it).
+void BM_RenderPinhole320x240NoShadows(benchmark::State& state) {
+  RunRenderBenchmark(state, common::PinholeCamera::KinectV1().Scaled(320, 240), kFrontCamera,
+                     "pinhole320_noshadow", /*shadows=*/false);
+}
+
 BENCHMARK(BM_RenderPinhole320x240)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RenderPinhole320x240NoShadows)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_RenderPinhole640x480)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_RenderFisheye640x480)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -204,6 +204,11 @@ class EglContext final : public GlContext {
     t_current = this;
     return true;
   }
+  void Release() override {
+    if (t_current != this) return;
+    egl_.MakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    t_current = nullptr;
+  }
   const char* BackendName() const override { return "egl"; }
 
  private:
@@ -285,6 +290,11 @@ class OsMesaContext final : public GlContext {
     if (!make_current_(context_, dummy_, GL_UNSIGNED_BYTE, kDummySize, kDummySize)) return false;
     t_current = this;
     return true;
+  }
+  void Release() override {
+    if (t_current != this) return;
+    make_current_(nullptr, nullptr, 0, 0, 0);
+    t_current = nullptr;
   }
   const char* BackendName() const override { return "osmesa"; }
 

@@ -14,8 +14,12 @@ namespace posebench::sim::render {
 class GlContext {
  public:
   virtual ~GlContext() = default;
-  /// Makes the context current on the calling thread (cheap when it already is).
+  /// Makes the context current on the calling thread (cheap when it already is). False when
+  /// it cannot be, e.g. while it is current on another thread.
   virtual bool MakeCurrent() = 0;
+  /// Detaches the context from the calling thread if it is current there, so that another
+  /// thread can take it.
+  virtual void Release() = 0;
   virtual const char* BackendName() const = 0;
   const GlApi& gl() const { return gl_; }
 

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <utility>
 
+#include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>  // cvtColor for texture upload only
 
 #include "sim/render/camera_lut.h"
@@ -73,6 +74,11 @@ struct Vertex {
 };
 static_assert(sizeof(Vertex) == 68, "vertex layout is shared with the VAO setup");
 
+// Set while a renderer whose context could not be made current is being destroyed: its names
+// must not be deleted in whatever context is current instead (destroying the context frees
+// them anyway).
+thread_local bool t_skip_gl_deletes = false;
+
 // Owns one GL object name; the deleter runs with the owning renderer's context current (the
 // renderer makes it current in its destructor, and its context outlives these members).
 class GlName {
@@ -91,7 +97,7 @@ class GlName {
     return *this;
   }
   ~GlName() {
-    if (id_ != 0) del_(*gl_, id_);
+    if (id_ != 0 && !t_skip_gl_deletes) del_(*gl_, id_);
   }
   GLuint get() const { return id_; }
 
@@ -190,15 +196,44 @@ Eigen::Matrix4d ProjectionFromK(const PinholeView& v, double n, double f, bool r
   return p;
 }
 
+// RGBA -> BGR and (part, person) pairs -> two planes, 16 pixels at a time where OpenCV's
+// universal intrinsics exist (SSE2 on every x86-64), byte for byte the same as the tail loop.
+void SplitColorAndLabels(const std::uint8_t* rgba, const std::uint8_t* labels, std::size_t count,
+                         std::uint8_t* bgr, std::uint8_t* part, std::uint8_t* person) {
+  std::size_t i = 0;
+#if CV_SIMD128
+  for (; i + 16 <= count; i += 16) {
+    cv::v_uint8x16 r, g, b, a, p, q;
+    cv::v_load_deinterleave(rgba + 4 * i, r, g, b, a);
+    cv::v_store_interleave(bgr + 3 * i, b, g, r);
+    cv::v_load_deinterleave(labels + 2 * i, p, q);
+    cv::v_store(part + i, p);
+    cv::v_store(person + i, q);
+  }
+#endif
+  for (; i < count; ++i) {
+    bgr[3 * i] = rgba[4 * i + 2];
+    bgr[3 * i + 1] = rgba[4 * i + 1];
+    bgr[3 * i + 2] = rgba[4 * i];
+    part[i] = labels[2 * i];
+    person[i] = labels[2 * i + 1];
+  }
+}
+
 class GlRenderer final : public Renderer {
  public:
   GlRenderer(const RendererOptions& options, std::unique_ptr<GlContext> context, GlBackend backend)
       : options_(options), context_(std::move(context)), backend_(backend), gl_(context_->gl()) {}
 
   ~GlRenderer() override {
-    // Members holding GL names are destroyed after this body, with this context current.
-    context_->MakeCurrent();
+    // Members holding GL names are destroyed after this body, with this context current
+    // (end_of_names_ clears the flag once they are gone).
+    if (!context_->MakeCurrent()) t_skip_gl_deletes = true;
   }
+
+  /// Leaves the creating thread without a current context, so the first call on any thread
+  /// can take it.
+  void ReleaseContext() { context_->Release(); }
 
   bool Init(std::string* error) {
     GLint major = 0, minor = 0;
@@ -302,7 +337,8 @@ class GlRenderer final : public Renderer {
     std::string why;
     assert(mesh.IsValid(&why) && "Renderer::Upload needs a valid mesh");
     (void)why;
-    context_->MakeCurrent();
+    [[maybe_unused]] const bool current = context_->MakeCurrent();
+    assert(current && "the renderer's context is current on another thread");
     const std::size_t n = mesh.positions.size();
     std::vector<Vertex> vertices(n);
     GpuMesh g;
@@ -392,7 +428,11 @@ class GlRenderer final : public Renderer {
               RenderedFrame* out) override {
     assert(out != nullptr);
     assert(common::IsValid(camera, nullptr));
-    context_->MakeCurrent();
+    if (!context_->MakeCurrent()) {
+      assert(false && "the renderer's context is current on another thread");
+      BlankFrame(common::Width(camera), common::Height(camera), out);
+      return;
+    }
     const CameraLut& lut = GetLut(camera);
     ComputeItemBounds(items);
 
@@ -556,7 +596,11 @@ class GlRenderer final : public Renderer {
     bounds_.resize(items.size());
     for (std::size_t i = 0; i < items.size(); ++i) {
       const DrawItem& item = items[i];
-      assert(item.mesh >= 0 && item.mesh < static_cast<int>(meshes_.size()));
+      assert(ValidMesh(item) && "DrawItem::mesh is not an id this renderer returned");
+      if (!ValidMesh(item)) {  // release builds: draw nothing for it (an empty sphere)
+        bounds_[i] = {Eigen::Vector3d::Zero(), -1.0};
+        continue;
+      }
       const GpuMesh& m = meshes_[item.mesh];
       const Eigen::Vector3d c = m.center.cast<double>();
       if (item.skinning == nullptr || !m.skinned) {
@@ -580,8 +624,13 @@ class GlRenderer final : public Renderer {
     }
   }
 
+  bool ValidMesh(const DrawItem& item) const {
+    return item.mesh >= 0 && item.mesh < static_cast<int>(meshes_.size());
+  }
+
   bool SphereInView(const PinholeView& v, const Eigen::Isometry3d& T_view_world,
                     const Sphere& s) const {
+    if (s.radius < 0) return false;
     const Eigen::Vector3d p = T_view_world * s.center;
     const double r = s.radius * 1.001 + 1e-4;
     if (p.z() < options_.near_m - r || p.z() > options_.far_m + r) return false;
@@ -647,7 +696,7 @@ class GlRenderer final : public Renderer {
     int x0 = s, y0 = s, x1 = 0, y1 = 0;
     const double sx = light_clip.block<1, 3>(0, 0).norm(), sy = light_clip.block<1, 3>(1, 0).norm();
     for (std::size_t i = 0; i < items.size(); ++i) {
-      if (!items[i].casts_shadow) continue;
+      if (!items[i].casts_shadow || bounds_[i].radius < 0) continue;
       const Eigen::Vector4d q = light_clip * bounds_[i].center.homogeneous();
       const double rx = bounds_[i].radius * sx, ry = bounds_[i].radius * sy;
       // NDC -> texels, widened by two texels for the filter footprint and rounding.
@@ -677,7 +726,7 @@ class GlRenderer final : public Renderer {
     const Eigen::Matrix4f m = light_clip.cast<float>();
     gl_.UniformMatrix4fv(s_light_clip_, 1, GL_FALSE, m.data());
     for (const DrawItem& item : items) {
-      if (!item.casts_shadow) continue;
+      if (!item.casts_shadow || !ValidMesh(item)) continue;
       const GpuMesh& mesh = meshes_[item.mesh];
       SetBones(item, mesh, s_bones_);
       gl_.BindVertexArray(mesh.vao.get());
@@ -712,6 +761,17 @@ class GlRenderer final : public Renderer {
     target_ = std::move(t);
   }
 
+  static void BlankFrame(int w, int h, RenderedFrame* out) {
+    out->bgr.create(h, w, CV_8UC3);
+    out->bgr.setTo(0);
+    out->depth_m.create(h, w, CV_32F);
+    out->depth_m.setTo(0);
+    out->part_id.create(h, w, CV_8U);
+    out->part_id.setTo(0);
+    out->person_id.create(h, w, CV_8U);
+    out->person_id.setTo(0);
+  }
+
   void ReadBack(const CameraLut& lut, RenderedFrame* out) {
     const int w = lut.width_px, h = lut.height_px;
     const int aw = lut.atlas_width_px, ah = lut.atlas_height_px;
@@ -740,22 +800,23 @@ class GlRenderer final : public Renderer {
       return d >= 1.0f ? 0.0f : nf / (f - d * fmn);
     };
     if (direct) {
-      // One fused pass (no OpenCV calls, which would fan out to OpenCV's thread pool and
-      // compete with the second renderer on the other core).
-      const std::uint8_t* rgba = rgba_.data;
-      const std::uint8_t* lab = labels_.data;
-      std::uint8_t* bgr = out->bgr.data;
-      std::uint8_t* part = out->part_id.data;
-      std::uint8_t* person = out->person_id.data;
-      float* z = out->depth_m.ptr<float>();
+      // Hand-written rather than cv::cvtColor / cv::split: those fan out to OpenCV's thread
+      // pool, which competes with the renderer on the other core.
       const std::size_t count = static_cast<std::size_t>(w) * h;
+      SplitColorAndLabels(rgba_.data, labels_.data, count, out->bgr.data, out->part_id.data,
+                          out->person_id.data);
+      float* z = out->depth_m.ptr<float>();
+      // The background is exactly the clear value, so an integer mask on the bits replaces a
+      // float compare; without it GCC (trapping math) keeps a branch and does not vectorise.
+      const std::uint32_t background = rev ? 0u : 0x3f800000u;  // 0.0f or 1.0f
       for (std::size_t i = 0; i < count; ++i) {
-        bgr[3 * i] = rgba[4 * i + 2];
-        bgr[3 * i + 1] = rgba[4 * i + 1];
-        bgr[3 * i + 2] = rgba[4 * i];
-        part[i] = lab[2 * i];
-        person[i] = lab[2 * i + 1];
-        z[i] = linear(z[i]);
+        const float d = z[i];
+        const float v = rev ? nf / (d * fmn + n) : nf / (f - d * fmn);
+        std::uint32_t db, vb;
+        std::memcpy(&db, &d, 4);
+        std::memcpy(&vb, &v, 4);
+        vb &= 0u - static_cast<std::uint32_t>(db != background);
+        std::memcpy(&z[i], &vb, 4);
       }
       return;
     }
@@ -789,8 +850,13 @@ class GlRenderer final : public Renderer {
     }
   }
 
+  struct EndOfNames {
+    ~EndOfNames() { t_skip_gl_deletes = false; }
+  };
+
   RendererOptions options_;
   std::unique_ptr<GlContext> context_;  // first: outlives every GL name below
+  EndOfNames end_of_names_;             // destroyed after every GL name, before the context
   GlBackend backend_;
   const GlApi& gl_;
   std::string description_;
@@ -823,6 +889,7 @@ std::unique_ptr<Renderer> TryBackend(const RendererOptions& options, GlBackend b
   if (!context) return nullptr;
   auto renderer = std::make_unique<GlRenderer>(options, std::move(context), backend);
   if (!renderer->Init(error)) return nullptr;
+  renderer->ReleaseContext();
   return renderer;
 }
 

@@ -16,12 +16,19 @@
 //
 // Shading: albedo = vertex colour (sRGB) * texture (sRGB; uv (0, 0) = top-left texel of the
 // image, glTF convention), lit in linear light as ambient + directional * max(N.L, 0) * shadow,
-// encoded back to sRGB. Shadows: one orthographic depth map from the directional light with
-// hardware 2x2 PCF. Back faces are culled: meshes wind counter-clockwise seen from outside.
+// encoded back to sRGB. Shadows: one orthographic depth map from the directional light over
+// Lighting's region, on a texel grid fixed in the world (no shimmer as people move), sampled
+// with hardware 2x2 PCF; each frame only the part under the shadow casters is cleared and
+// drawn. Back faces are culled, also in the shadow pass: meshes wind counter-clockwise seen
+// from outside and should be closed (an open sheet casts from its front side only).
+//
+// Depth precision: reversed z into a 32-bit float depth buffer (glClipControl, GL 4.5 or
+// ARB_clip_control), so z-depth is exact to ~1e-7 relative at any distance; without clip
+// control the classic mapping is used (about 1e-4 m at 5 m).
 //
 // Determinism: the same inputs give byte-identical images across runs and processes, and
-// between EGL and OSMesa when both run Mesa's llvmpipe (all state is set explicitly, one
-// rasteriser thread, no multisampling).
+// between EGL and OSMesa when both run Mesa's llvmpipe (all state is set explicitly, no
+// multisampling; llvmpipe's output does not depend on LP_NUM_THREADS either, checked).
 //
 // Process-wide side effects of creating the first renderer (documented because they touch the
 // whole process): glibc malloc is tuned (mallopt M_MMAP_THRESHOLD 64 MiB, M_TRIM_THRESHOLD
@@ -114,8 +121,10 @@ struct RenderedFrame {
   cv::Mat person_id;
 };
 
-/// Not thread-safe: one GL context per Renderer, used from one thread at a time. Several
-/// renderers may live in one process and thread (each makes its context current as needed).
+/// Not thread-safe. One GL context per Renderer: Create leaves it current nowhere, the first
+/// Upload or Render makes it current on its thread, and it stays there, so use a renderer from
+/// one thread (which need not be the one that created it). Several renderers may share a
+/// process and a thread; each makes its own context current as needed.
 class Renderer {
  public:
   virtual ~Renderer();
@@ -131,12 +140,14 @@ class Renderer {
   virtual std::string Description() const = 0;
 
   /// Copies the mesh to static GPU buffers (skin joints and weights as vertex attributes, the
-  /// texture as sRGB with mipmaps). Asserts mesh.IsValid.
+  /// texture as sRGB with mipmaps; a texture without uvs is ignored). Asserts mesh.IsValid.
+  /// Ids count from 0 per renderer; meshes stay until the renderer is destroyed.
   virtual MeshId Upload(const Mesh& mesh) = 0;
 
   /// Renders items seen by camera at T_world_camera into out. out's images are (re)allocated
   /// only when the camera size changes; GL buffers and look-up tables are reused across
-  /// frames, so steady-state frames allocate nothing.
+  /// frames, so steady-state frames allocate nothing. An item whose mesh is not an id of this
+  /// renderer is an assertion (skipped in release builds).
   virtual void Render(const std::vector<DrawItem>& items, const Lighting& lighting,
                       const common::CameraModel& camera, const Eigen::Isometry3d& T_world_camera,
                       RenderedFrame* out) = 0;

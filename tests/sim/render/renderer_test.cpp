@@ -5,6 +5,7 @@
 #include <cstring>
 #include <memory>
 #include <string>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -152,6 +153,30 @@ TEST(RendererTest, InvalidOptionsAreRejected) {
   o.near_m = -1;
   EXPECT_EQ(Renderer::Create(o, &error), nullptr);
   EXPECT_NE(error.find("near_m"), std::string::npos);
+}
+
+TEST(RendererTest, EnvironmentPicksTheBackend) {
+  const char* old = std::getenv("POSEBENCH_GL");
+  const std::string saved = old ? old : "";
+  std::string error;
+  setenv("POSEBENCH_GL", "vulkan", 1);
+  EXPECT_EQ(MakeRenderer(GlBackend::kAuto, &error), nullptr);
+  EXPECT_NE(error.find("POSEBENCH_GL"), std::string::npos) << error;
+  setenv("POSEBENCH_GL", "osmesa", 1);
+  std::unique_ptr<Renderer> r = MakeRenderer(GlBackend::kAuto, &error);
+  const bool started = r != nullptr;
+  const GlBackend backend = started ? r->backend() : GlBackend::kAuto;
+  r.reset();
+  if (old) {
+    setenv("POSEBENCH_GL", saved.c_str(), 1);
+  } else {
+    unsetenv("POSEBENCH_GL");
+  }
+  if (started) {
+    EXPECT_EQ(backend, GlBackend::kOsMesa);
+  } else {
+    EXPECT_NE(error.find("osmesa"), std::string::npos) << error;
+  }
 }
 
 TEST(RendererTest, BackendNames) {
@@ -445,6 +470,29 @@ TEST(RendererTest, FisheyeDepthOfFrontoParallelPlane) {
     }
   }
   EXPECT_GT(n, 20000);
+}
+
+// Created on one thread, used on another (the render command's producer thread), with a
+// second renderer on the first thread meanwhile.
+TEST(RendererTest, RendersOnAnotherThread) {
+  POSEBENCH_RENDERER_OR_SKIP(r, GlBackend::kAuto);
+  POSEBENCH_RENDERER_OR_SKIP(local, GlBackend::kAuto);
+  const Mesh quad = MakeQuad(Eigen::Vector3f(0, 0, 2), Eigen::Vector3f(0.2f, 0, 0),
+                             Eigen::Vector3f(0, -0.2f, 0), 5);
+  const PinholeCamera cam = PinholeCamera::KinectV1().Scaled(160, 120);
+  RenderedFrame in_thread, here;
+  std::thread worker([&] {
+    DrawItem it;
+    it.mesh = r->Upload(quad);
+    r->Render({it}, Lighting(), cam, Eigen::Isometry3d::Identity(), &in_thread);
+  });
+  DrawItem it;
+  it.mesh = local->Upload(quad);
+  local->Render({it}, Lighting(), cam, Eigen::Isometry3d::Identity(), &here);
+  worker.join();
+  EXPECT_GT(cv::countNonZero(in_thread.part_id == 5), 100);
+  EXPECT_TRUE(SameBytes(in_thread.bgr, here.bgr));
+  EXPECT_TRUE(SameBytes(in_thread.depth_m, here.depth_m));
 }
 
 TEST(CameraLutTest, FisheyeUsesOnlyTheFacesItSees) {
