@@ -306,6 +306,16 @@ void World::RenderFrame(int index, WorldFrame* out) {
   if (!w.people.empty()) people_center /= static_cast<float>(w.people.size());
 
   w.items.clear();
+  // People first: they are usually nearest the camera, so the room behind them fails the
+  // depth test early instead of being shaded and overwritten.
+  for (std::size_t i = 0; i < w.people.size(); ++i) {
+    DrawItem item;
+    item.mesh = w.people[i].mesh;
+    item.skinning = &w.people[i].skinning;
+    item.person_id = static_cast<std::uint8_t>(i + 1);
+    w.items.push_back(item);
+  }
+
   for (const Impl::Prop& p : w.props) {
     DrawItem item;
     item.mesh = p.mesh;
@@ -317,14 +327,6 @@ void World::RenderFrame(int index, WorldFrame* out) {
     item.casts_shadow = p.casts_shadow;
     w.items.push_back(item);
   }
-  for (std::size_t i = 0; i < w.people.size(); ++i) {
-    DrawItem item;
-    item.mesh = w.people[i].mesh;
-    item.skinning = &w.people[i].skinning;
-    item.person_id = static_cast<std::uint8_t>(i + 1);
-    w.items.push_back(item);
-  }
-
   // Light, with scripted changes: each change ramps linearly to its scales.
   double ambient_scale = 1.0, directional_scale = 1.0;
   for (const LightChange& c : s.light.changes) {
