@@ -7,3 +7,5 @@ scenarios:
   - walk_fisheye.yaml
   - turn_in_place.yaml
   - presenter_poser.yaml
+  - mocap_walk.yaml
+  - living_room.yaml

@@ -223,6 +223,7 @@ std::unique_ptr<World> World::Create(const Scenario& scenario, const WorldOption
     wo.size_x_m = room.size_m.x();
     wo.size_z_m = room.size_m.z();
     wo.height_m = room.size_m.y();
+    wo.ceiling = room.ceiling;
     add_rigid(MakeWalls(wo), Eigen::Isometry3f::Identity());
   }
   if (room.clutter) {

@@ -324,6 +324,7 @@ void ParseRoot(const YAML::Node& root, const std::string& path, Scenario* s) {
     Map rm(r, path, "room");
     s->room.floor = rm.Bool("floor", s->room.floor);
     s->room.walls = rm.Bool("walls", s->room.walls);
+    s->room.ceiling = rm.Bool("ceiling", s->room.ceiling);
     s->room.clutter = rm.Bool("clutter", s->room.clutter);
     s->room.size_m = rm.Vector("size_m", s->room.size_m, 3, 1.0, 50.0);
     rm.Finish();

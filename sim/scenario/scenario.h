@@ -64,6 +64,7 @@ struct PropSpec {
 struct RoomSpec {
   bool floor = true;
   bool walls = true;
+  bool ceiling = true;
   bool clutter = true;
   Eigen::Vector3d size_m = Eigen::Vector3d(8.0, 3.0, 8.0);  ///< x, y (height), z
 };
