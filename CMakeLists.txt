@@ -26,6 +26,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(assimp REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 add_subdirectory(sim)
 add_subdirectory(bench)
 
