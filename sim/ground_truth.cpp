@@ -24,9 +24,9 @@ double HeadingRad(const Eigen::Vector3d& d) { return std::atan2(d.x(), d.z()); }
 double YawRelativeToCamera(double forward_yaw, const Eigen::Vector3d& position,
                            const Eigen::Vector3d& camera_center) {
   const double to_camera = HeadingRad(camera_center - position);
-  // Heading grows towards +X, which is clockwise seen from above (+Y); a turn to the person's
-  // own left is counter-clockwise, so the relative yaw is to_camera - forward.
-  return common::WrapAngle(to_camera - forward_yaw);
+  // Headings grow towards +X, which is counter-clockwise seen from above (+Y): the same sense
+  // as a turn to the person's own left (skeleton.h: twist + about +Y).
+  return common::WrapAngle(forward_yaw - to_camera);
 }
 
 PersonTruth MakePersonTruth(int person_id, const common::BodyPose& pose,
@@ -58,23 +58,44 @@ PersonTruth MakePersonTruth(int person_id, const common::BodyPose& pose,
 
 namespace {
 
-cv::Rect LabelBox(const cv::Mat& part_id, const cv::Mat& person_id, std::uint8_t part,
-                  std::uint8_t person, const cv::Rect& search) {
-  int x0 = INT32_MAX, y0 = INT32_MAX, x1 = -1, y1 = -1;
-  for (int y = search.y; y < search.y + search.height; ++y) {
+// Bounding boxes of a few parts of one person, and the person's pixel count, in one pass over
+// the label images (no temporaries: this runs for every person, camera and frame).
+struct LabelStats {
+  struct Box {
+    int x0 = INT32_MAX, y0 = INT32_MAX, x1 = -1, y1 = -1;
+    void Add(int x, int y) {
+      x0 = std::min(x0, x);
+      y0 = std::min(y0, y);
+      x1 = std::max(x1, x);
+      y1 = std::max(y1, y);
+    }
+    cv::Rect Rect() const { return x1 < 0 ? cv::Rect() : cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1); }
+  };
+  int pixels = 0;
+  Box head, left_hand, right_hand;
+};
+
+LabelStats ScanLabels(const cv::Mat& part_id, const cv::Mat& person_id, std::uint8_t person) {
+  LabelStats st;
+  const auto head = static_cast<std::uint8_t>(Index(common::Segment::kHead));
+  const auto lhand = static_cast<std::uint8_t>(Index(common::Segment::kLHand));
+  const auto rhand = static_cast<std::uint8_t>(Index(common::Segment::kRHand));
+  for (int y = 0; y < person_id.rows; ++y) {
     const std::uint8_t* pp = part_id.ptr<std::uint8_t>(y);
     const std::uint8_t* pi = person_id.ptr<std::uint8_t>(y);
-    for (int x = search.x; x < search.x + search.width; ++x) {
-      if (pp[x] == part && pi[x] == person) {
-        x0 = std::min(x0, x);
-        y0 = std::min(y0, y);
-        x1 = std::max(x1, x);
-        y1 = std::max(y1, y);
+    for (int x = 0; x < person_id.cols; ++x) {
+      if (pi[x] != person) continue;
+      ++st.pixels;
+      if (pp[x] == head) {
+        st.head.Add(x, y);
+      } else if (pp[x] == lhand) {
+        st.left_hand.Add(x, y);
+      } else if (pp[x] == rhand) {
+        st.right_hand.Add(x, y);
       }
     }
   }
-  if (x1 < 0) return {};
-  return {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+  return st;
 }
 
 }  // namespace
@@ -120,18 +141,17 @@ PersonView MakePersonView(const PersonTruth& truth, const common::SkeletonState&
   v.head_yaw_rad = YawRelativeToCamera(truth.head_yaw_world_rad, head, cam);
 
   if (part_id.empty() || person_id.empty()) return v;
-  const auto id = static_cast<std::uint8_t>(truth.person_id);
-  const cv::Rect all(0, 0, w, h);
-  v.mask_pixels = cv::countNonZero(person_id == id);
-  v.left_hand_box = LabelBox(part_id, person_id, Index(common::Segment::kLHand), id, all);
-  v.right_hand_box = LabelBox(part_id, person_id, Index(common::Segment::kRHand), id, all);
+  const LabelStats labels = ScanLabels(part_id, person_id, static_cast<std::uint8_t>(truth.person_id));
+  v.mask_pixels = labels.pixels;
+  v.left_hand_box = labels.left_hand.Rect();
+  v.right_hand_box = labels.right_hand.Rect();
   // Face: the head pixels, kept only when the face is towards the camera (within 90 degrees)
   // and restricted to the projected front half of the head.
   const Eigen::Isometry3d& T_head = state.T_world_joint[Index(Joint::kSkullbase)];
   const Eigen::Vector3d forward = T_head.linear() * Eigen::Vector3d::UnitZ();
   const Eigen::Vector3d to_cam = (cam - T_head.translation()).normalized();
   if (forward.dot(to_cam) > 0.0) {
-    const cv::Rect head_box = LabelBox(part_id, person_id, Index(common::Segment::kHead), id, all);
+    const cv::Rect head_box = labels.head.Rect();
     if (head_box.area() > 0) {
       // Chin to brow along the head's own up axis bounds the face vertically.
       const Eigen::Vector3d top = truth.end_sites_world_m[Index(common::EndSite::kSkullTop)];

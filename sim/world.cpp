@@ -60,6 +60,7 @@ struct World::Impl {
   };
   std::vector<Camera> cameras;
   std::vector<DrawItem> items;  // reused every frame
+  std::vector<common::SkeletonState> states;
 
   std::string Where(int line) const {
     return scenario.source_path + (line > 0 ? ":" + std::to_string(line) : "");
@@ -294,14 +295,18 @@ void World::RenderFrame(int index, WorldFrame* out) {
   out->people.resize(w.people.size());
   out->cameras.resize(s.cameras.size());
 
-  std::vector<common::SkeletonState> states(w.people.size());
+  std::vector<common::SkeletonState>& states = w.states;
+  states.resize(w.people.size());
   Eigen::Vector3f people_center = Eigen::Vector3f::Zero();
   for (std::size_t i = 0; i < w.people.size(); ++i) {
     Impl::Person& p = w.people[i];
     const common::BodyPose pose = ApplyPlacement(p.placement, p.motion->Sample(t));
     states[i] = common::ForwardKinematics(p.avatar.skeleton, pose);
     p.skinning = ComputeSkinningMatrices(p.avatar.skeleton, p.avatar.rest_root_height_m, states[i]);
+    // Keep the views' storage: steady-state frames allocate nothing.
+    std::vector<PersonView> views = std::move(out->people[i].views);
     out->people[i] = MakePersonTruth(static_cast<int>(i) + 1, pose, states[i], p.avatar.rest_root_height_m);
+    out->people[i].views = std::move(views);
     people_center += states[i].Position(common::Joint::kHumanoidRoot).cast<float>();
   }
   if (!w.people.empty()) people_center /= static_cast<float>(w.people.size());
