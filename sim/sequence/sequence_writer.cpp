@@ -305,19 +305,24 @@ bool SequenceWriter::Finish(std::string* error) {
     }
   }
   std::error_code ec;
-  if (fs::exists(dir_)) {
-    fs::remove_all(dir_, ec);
+  if (!fs::path(dir_).parent_path().empty()) fs::create_directories(fs::path(dir_).parent_path(), ec);
+  // Replace an existing folder by two renames, so that DIR always holds a whole sequence.
+  const std::string old_dir = dir_ + ".old-" + std::to_string(::getpid());
+  const bool replacing = fs::exists(dir_);
+  if (replacing) {
+    fs::rename(dir_, old_dir, ec);
     if (ec) {
-      *error = dir_ + ": cannot replace: " + ec.message();
+      *error = dir_ + ": cannot move the existing folder aside: " + ec.message();
       return false;
     }
   }
-  if (!fs::path(dir_).parent_path().empty()) fs::create_directories(fs::path(dir_).parent_path(), ec);
   fs::rename(tmp_dir_, dir_, ec);
   if (ec) {
     *error = "cannot move " + tmp_dir_ + " to " + dir_ + ": " + ec.message();
+    if (replacing) fs::rename(old_dir, dir_, ec);
     return false;
   }
+  if (replacing) fs::remove_all(old_dir, ec);
   finished_ = true;
   return true;
 }
