@@ -147,8 +147,8 @@ int RenderOne(const std::string& scenario_path, const std::string& out_dir, cons
     return 1;
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%s: %d frames, %zu camera(s), %.1f frames/s (render + write, 1 process)\n  -> %s\n  sha256 %s\n",
-              scenario.name.c_str(), frames, scenario.cameras.size(), frames / std::max(seconds, 1e-9),
+  std::printf("%s: %d frames, %zu camera(s), %.1f frames/s (render and write overlapped, %u cores)\n  -> %s\n  sha256 %s\n",
+              scenario.name.c_str(), frames, scenario.cameras.size(), frames / std::max(seconds, 1e-9), std::thread::hardware_concurrency(),
               out_dir.c_str(), writer->sequence_hash().c_str());
   return 0;
 }
