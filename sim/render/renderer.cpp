@@ -1,6 +1,7 @@
 #include "sim/render/renderer.h"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <cstdlib>
@@ -133,10 +134,16 @@ GlName MakeRenderbuffer(const GlApi& gl) {
   return GlName(&gl, id, [](const GlApi& g, GLuint i) { g.DeleteRenderbuffers(1, &i); });
 }
 
+// Shader variants by the most non-zero skin weights a vertex has (see kSkinningGlsl).
+constexpr int kInfluenceVariants = 3;
+constexpr int kInfluences[kInfluenceVariants] = {1, 2, 4};
+
 struct GpuMesh {
   GlName vao, vbo, ebo, texture;
   GLsizei index_count = 0;
   bool skinned = false;
+  /// Index into kInfluences: the shader variant that reads as many bones as the mesh needs.
+  int variant = 0;
   /// Bounding sphere in the mesh (rest) frame, for view culling.
   Eigen::Vector3f center = Eigen::Vector3f::Zero();
   float radius = 0.0f;
@@ -264,53 +271,44 @@ class GlRenderer final : public Renderer {
     if (reversed_z_) gl_.ClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
 
     const std::string shadows = options_.shadows ? "#define POSEBENCH_SHADOWS\n" : "";
-    for (int textured = 0; textured < 2; ++textured) {
-      MainProgram& m = main_[textured];
-      const std::string defines = shadows + (textured ? "#define POSEBENCH_TEXTURED\n" : "");
-      if (!BuildProgram(std::string(render::kSkinningGlsl) + render::kMainVertexGlsl,
-                        defines + render::kMainFragmentGlsl, &m.program, error)) {
+    for (int variant = 0; variant < kInfluenceVariants; ++variant) {
+      const std::string influences =
+          "#define POSEBENCH_INFLUENCES " + std::to_string(kInfluences[variant]) + "\n";
+      const std::string vs_head = influences + shadows + render::kSkinningGlsl;
+      for (int textured = 0; textured < 2; ++textured) {
+        MainProgram& m = main_[2 * variant + textured];
+        const std::string defines = shadows + (textured ? "#define POSEBENCH_TEXTURED\n" : "");
+        if (!BuildProgram(vs_head + render::kMainVertexGlsl, defines + render::kMainFragmentGlsl,
+                          &m.program, error)) {
+          return false;
+        }
+        const GLuint mp = m.program.get();
+        m.bones = gl_.GetUniformLocation(mp, "u_bones");
+        m.view_proj = gl_.GetUniformLocation(mp, "u_view_proj");
+        m.light_tex = gl_.GetUniformLocation(mp, "u_light_tex");
+        m.normal_offset = gl_.GetUniformLocation(mp, "u_normal_offset_m");
+        m.ambient = gl_.GetUniformLocation(mp, "u_ambient");
+        m.directional = gl_.GetUniformLocation(mp, "u_directional");
+        m.dir_to_light = gl_.GetUniformLocation(mp, "u_dir_to_light");
+        m.person = gl_.GetUniformLocation(mp, "u_person");
+        m.shadow_rect = gl_.GetUniformLocation(mp, "u_shadow_rect");
+        gl_.UseProgram(mp);
+        if (textured) gl_.Uniform1i(gl_.GetUniformLocation(mp, "u_texture"), 0);
+        if (options_.shadows) gl_.Uniform1i(gl_.GetUniformLocation(mp, "u_shadow_map"), 1);
+      }
+      ShadowProgram& sp = shadow_[variant];
+      if (!BuildProgram(vs_head + render::kShadowVertexGlsl, shadows + render::kShadowFragmentGlsl,
+                        &sp.program, error)) {
         return false;
       }
-      const GLuint mp = m.program.get();
-      m.bones = gl_.GetUniformLocation(mp, "u_bones");
-      m.view_proj = gl_.GetUniformLocation(mp, "u_view_proj");
-      m.light_tex = gl_.GetUniformLocation(mp, "u_light_tex");
-      m.normal_offset = gl_.GetUniformLocation(mp, "u_normal_offset_m");
-      m.ambient = gl_.GetUniformLocation(mp, "u_ambient");
-      m.directional = gl_.GetUniformLocation(mp, "u_directional");
-      m.dir_to_light = gl_.GetUniformLocation(mp, "u_dir_to_light");
-      m.person = gl_.GetUniformLocation(mp, "u_person");
-      m.shadow_rect = gl_.GetUniformLocation(mp, "u_shadow_rect");
-      gl_.UseProgram(mp);
-      if (textured) gl_.Uniform1i(gl_.GetUniformLocation(mp, "u_texture"), 0);
-      if (options_.shadows) gl_.Uniform1i(gl_.GetUniformLocation(mp, "u_shadow_map"), 1);
+      sp.bones = gl_.GetUniformLocation(sp.program.get(), "u_bones");
+      sp.light_clip = gl_.GetUniformLocation(sp.program.get(), "u_light_clip");
     }
-    if (!BuildProgram(std::string(render::kSkinningGlsl) + render::kShadowVertexGlsl,
-                      render::kShadowFragmentGlsl, &shadow_program_, error)) {
-      return false;
-    }
-    s_bones_ = gl_.GetUniformLocation(shadow_program_.get(), "u_bones");
-    s_light_clip_ = gl_.GetUniformLocation(shadow_program_.get(), "u_light_clip");
 
     if (options_.shadows) {
       const int s = options_.shadow_map_size_px;
-      shadow_map_ = render_texture(GL_DEPTH_COMPONENT32F, s, s, GL_DEPTH_COMPONENT, GL_FLOAT);
-      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
-      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
-      const float border[4] = {1, 1, 1, 1};  // outside the map: lit
-      gl_.TexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
-      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
-      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-      shadow_fbo_ = MakeFramebuffer(gl_);
-      gl_.BindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_.get());
-      gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D,
-                               shadow_map_.get(), 0);
-      gl_.DrawBuffer(GL_NONE);
-      gl_.ReadBuffer(GL_NONE);
-      if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-        if (error) *error = "the shadow-map framebuffer is incomplete";
+      if (!MakeShadowTarget(s, &shadow_full_, error)) return false;
+      if (ShadowWindowPx() < s && !MakeShadowTarget(ShadowWindowPx(), &shadow_window_, error)) {
         return false;
       }
     }
@@ -344,6 +342,7 @@ class GlRenderer final : public Renderer {
     GpuMesh g;
     g.skinned = mesh.IsSkinned();
     std::vector<bool> used(common::kNumJoints, false);
+    int max_influences = 1;
     Eigen::Vector3f lo = mesh.positions[0], hi = mesh.positions[0];
     for (std::size_t i = 0; i < n; ++i) {
       Vertex& v = vertices[i];
@@ -358,12 +357,17 @@ class GlRenderer final : public Renderer {
         v.uv[1] = mesh.uvs[i].y();
       }
       if (g.skinned) {
+        // Non-zero weights first (in their order), so the shader reads only those.
+        int count = 0;
         for (int k = 0; k < 4; ++k) {
           assert(mesh.skin[i].joint[k] < common::kNumJoints);
-          v.joints[k] = mesh.skin[i].joint[k];
-          v.weights[k] = mesh.skin[i].weight[k];
-          if (v.weights[k] != 0.0f) used[v.joints[k]] = true;
+          if (mesh.skin[i].weight[k] == 0.0f) continue;
+          v.joints[count] = mesh.skin[i].joint[k];
+          v.weights[count] = mesh.skin[i].weight[k];
+          used[v.joints[count]] = true;
+          ++count;
         }
+        max_influences = std::max(max_influences, count);
       } else {
         v.weights[0] = 1.0f;
       }
@@ -371,6 +375,8 @@ class GlRenderer final : public Renderer {
       lo = lo.cwiseMin(mesh.positions[i]);
       hi = hi.cwiseMax(mesh.positions[i]);
     }
+    g.variant = 0;
+    while (kInfluences[g.variant] < max_influences) ++g.variant;
     g.center = 0.5f * (lo + hi);
     for (const auto& p : mesh.positions) g.radius = std::max(g.radius, (p - g.center).norm());
     g.radius *= 1.0001f;
@@ -441,9 +447,10 @@ class GlRenderer final : public Renderer {
     Eigen::Vector3f to_light = lighting.direction_to_light_world;
     to_light = to_light.norm() > 0 ? to_light.normalized() : Eigen::Vector3f(0, 1, 0);
     Eigen::Vector4f shadow_rect(1, 1, 0, 0);  // empty: nothing casts
+    GLuint shadow_texture = 0;
     if (options_.shadows) {
       LightMatrices(lighting, to_light.cast<double>(), &light_clip, &light_tex);
-      shadow_rect = ShadowPass(items, light_clip);
+      shadow_rect = ShadowPass(items, light_clip, &light_tex, &shadow_texture);
     }
 
     EnsureTarget(lut.atlas_width_px, lut.atlas_height_px);
@@ -480,7 +487,7 @@ class GlRenderer final : public Renderer {
     }
     if (options_.shadows) {
       gl_.ActiveTexture(GL_TEXTURE1);
-      gl_.BindTexture(GL_TEXTURE_2D, shadow_map_.get());
+      gl_.BindTexture(GL_TEXTURE_2D, shadow_texture);
     }
     gl_.ActiveTexture(GL_TEXTURE0);
 
@@ -499,18 +506,19 @@ class GlRenderer final : public Renderer {
         gl_.UseProgram(m.program.get());
         gl_.UniformMatrix4fv(m.view_proj, 1, GL_FALSE, view_proj.data());
       }
-      int current = 1;  // main_[1] is in use after the loop above
+      int current = kNumMainPrograms - 1;  // in use after the loop above
       for (std::size_t i = 0; i < items.size(); ++i) {
         if (!SphereInView(view, T_view_world, bounds_[i])) continue;
         const DrawItem& item = items[i];
         const GpuMesh& mesh = meshes_[item.mesh];
         const int textured = mesh.texture.get() != 0 ? 1 : 0;
-        if (textured != current) {
-          gl_.UseProgram(main_[textured].program.get());
-          current = textured;
+        const int program = 2 * mesh.variant + textured;
+        if (program != current) {
+          gl_.UseProgram(main_[program].program.get());
+          current = program;
         }
-        SetBones(item, mesh, main_[textured].bones);
-        gl_.Uniform1ui(main_[textured].person, item.person_id);
+        SetBones(item, mesh, main_[program].bones);
+        gl_.Uniform1ui(main_[program].person, item.person_id);
         if (textured) gl_.BindTexture(GL_TEXTURE_2D, mesh.texture.get());
         gl_.BindVertexArray(mesh.vao.get());
         gl_.DrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
@@ -643,19 +651,28 @@ class GlRenderer final : public Renderer {
     return true;
   }
 
+  // Uploads the top three rows of each joint's matrix (see kSkinningGlsl).
   void SetBones(const DrawItem& item, const GpuMesh& mesh, GLint u_bones) {
+    auto rows = [&](const Eigen::Matrix4f& m, int j) {
+      float* r = bone_rows_.data() + 12 * j;
+      for (int i = 0; i < 3; ++i) {
+        for (int c = 0; c < 4; ++c) r[4 * i + c] = m(i, c);
+      }
+    };
     if (item.skinning != nullptr && mesh.skinned) {
-      gl_.UniformMatrix4fv(u_bones, common::kNumJoints, GL_FALSE, (*item.skinning)[0].data());
+      for (int j : mesh.joints) rows((*item.skinning)[j], j);
+      gl_.Uniform4fv(u_bones, 3 * common::kNumJoints, bone_rows_.data());
       return;
     }
     const Eigen::Matrix4f m = item.T_world_mesh.matrix();
     if (!mesh.skinned) {  // every vertex is on joint 0
-      gl_.UniformMatrix4fv(u_bones, 1, GL_FALSE, m.data());
+      rows(m, 0);
+      gl_.Uniform4fv(u_bones, 3, bone_rows_.data());
       return;
     }
     // A skinned mesh drawn rigidly: every joint moves with T_world_mesh.
-    for (auto& b : rigid_bones_) b = m;
-    gl_.UniformMatrix4fv(u_bones, common::kNumJoints, GL_FALSE, rigid_bones_[0].data());
+    for (int j : mesh.joints) rows(m, j);
+    gl_.Uniform4fv(u_bones, 3 * common::kNumJoints, bone_rows_.data());
   }
 
   void LightMatrices(const Lighting& lighting, const Eigen::Vector3d& L,
@@ -687,11 +704,54 @@ class GlRenderer final : public Renderer {
     *tex = to_tex * light;
   }
 
+  struct ShadowTarget {
+    GlName texture, fbo;
+    int size = 0;
+  };
+  static constexpr int kShadowWindowPx = 256;
+  // The small depth texture that the casters are drawn into when they fit (see ShadowPass).
+  int ShadowWindowPx() const {
+    return std::min(options_.shadow_map_size_px, kShadowWindowPx);
+  }
+
+  bool MakeShadowTarget(int size, ShadowTarget* t, std::string* error) {
+    t->size = size;
+    t->texture = render_texture(GL_DEPTH_COMPONENT32F, size, size, GL_DEPTH_COMPONENT, GL_FLOAT);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+    const float border[4] = {1, 1, 1, 1};  // outside the map: lit
+    gl_.TexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    t->fbo = MakeFramebuffer(gl_);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, t->fbo.get());
+    gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D,
+                             t->texture.get(), 0);
+    gl_.DrawBuffer(GL_NONE);
+    gl_.ReadBuffer(GL_NONE);
+    if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      if (error) *error = "the shadow-map framebuffer is incomplete";
+      return false;
+    }
+    return true;
+  }
+
   // Draws the casters into the part of the shadow map they cover and returns that part (see
   // u_shadow_rect). The projection stays the whole region's, so texels keep fixed world
   // positions; the scissor only saves clearing, rasterising and sampling the rest (a person
   // covers a few percent of a 12 m region, and a full 1024^2 pass cost more than the frame).
-  Eigen::Vector4f ShadowPass(const std::vector<DrawItem>& items, const Eigen::Matrix4d& light_clip) {
+  //
+  // The texel grid is the whole region's (shadow_map_size_px texels across), fixed in the world.
+  // When the casters' part fits in kShadowWindowPx texels it is drawn into a small texture of
+  // that size whose texel (0, 0) is the grid's texel (x0, y0): the same texels at the same world
+  // positions, but llvmpipe's depth pass costs more on a larger render target (1024^2 measured
+  // ~0.2-0.5 ms more per frame than 256^2 for the same triangles on the 2-core bench machine).
+  // *light_tex is moved onto the texture used; *texture is the one to sample.
+  Eigen::Vector4f ShadowPass(const std::vector<DrawItem>& items, const Eigen::Matrix4d& light_clip,
+                             Eigen::Matrix4d* light_tex, GLuint* texture) {
+    *texture = shadow_full_.texture.get();
     const int s = options_.shadow_map_size_px;
     int x0 = s, y0 = s, x1 = 0, y1 = 0;
     const double sx = light_clip.block<1, 3>(0, 0).norm(), sy = light_clip.block<1, 3>(1, 0).norm();
@@ -710,10 +770,26 @@ class GlRenderer final : public Renderer {
     x1 = std::min(x1, s);
     y1 = std::min(y1, s);
     if (x1 - x0 < 3 || y1 - y0 < 3) return Eigen::Vector4f(1, 1, 0, 0);
-    gl_.BindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_.get());
-    gl_.Viewport(0, 0, s, s);
+    const int w = ShadowWindowPx();
+    const bool windowed = w < s && x1 - x0 <= w && y1 - y0 <= w;
+    const ShadowTarget& target = windowed ? shadow_window_ : shadow_full_;
+    const int size = target.size;
+    const int ox = windowed ? x0 : 0, oy = windowed ? y0 : 0;  // grid texel of target texel 0
+    // Grid NDC -> target NDC and grid texture coordinates -> target texture coordinates.
+    Eigen::Matrix4d to_clip = Eigen::Matrix4d::Identity(), to_tex = Eigen::Matrix4d::Identity();
+    const double k = static_cast<double>(s) / size;
+    to_clip(0, 0) = to_clip(1, 1) = k;
+    to_clip(0, 3) = (s - 2.0 * ox) / size - 1.0;
+    to_clip(1, 3) = (s - 2.0 * oy) / size - 1.0;
+    to_tex(0, 0) = to_tex(1, 1) = k;
+    to_tex(0, 3) = -static_cast<double>(ox) / size;
+    to_tex(1, 3) = -static_cast<double>(oy) / size;
+    *light_tex = to_tex * *light_tex;
+    *texture = target.texture.get();
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, target.fbo.get());
+    gl_.Viewport(0, 0, size, size);
     gl_.Enable(GL_SCISSOR_TEST);
-    gl_.Scissor(x0, y0, x1 - x0, y1 - y0);
+    gl_.Scissor(x0 - ox, y0 - oy, x1 - x0, y1 - y0);
     gl_.DepthMask(GL_TRUE);
     const float one = 1.0f;
     gl_.ClearBufferfv(GL_DEPTH, 0, &one);
@@ -722,19 +798,27 @@ class GlRenderer final : public Renderer {
     // llvmpipe sets up. The light's projection is not mirrored, hence counter-clockwise.
     gl_.Enable(GL_CULL_FACE);
     gl_.FrontFace(GL_CCW);
-    gl_.UseProgram(shadow_program_.get());
-    const Eigen::Matrix4f m = light_clip.cast<float>();
-    gl_.UniformMatrix4fv(s_light_clip_, 1, GL_FALSE, m.data());
+    const Eigen::Matrix4f m = (to_clip * light_clip).cast<float>();
+    for (ShadowProgram& sp : shadow_) {
+      gl_.UseProgram(sp.program.get());
+      gl_.UniformMatrix4fv(sp.light_clip, 1, GL_FALSE, m.data());
+    }
+    int current = kInfluenceVariants - 1;
     for (const DrawItem& item : items) {
       if (!item.casts_shadow || !ValidMesh(item)) continue;
       const GpuMesh& mesh = meshes_[item.mesh];
-      SetBones(item, mesh, s_bones_);
+      if (mesh.variant != current) {
+        gl_.UseProgram(shadow_[mesh.variant].program.get());
+        current = mesh.variant;
+      }
+      SetBones(item, mesh, shadow_[mesh.variant].bones);
       gl_.BindVertexArray(mesh.vao.get());
       gl_.DrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
     }
     gl_.BindVertexArray(0);
-    const float inv = 1.0f / static_cast<float>(s);
-    return Eigen::Vector4f((x0 + 1) * inv, (y0 + 1) * inv, (x1 - 1) * inv, (y1 - 1) * inv);
+    const float inv = 1.0f / static_cast<float>(size);
+    return Eigen::Vector4f((x0 - ox + 1) * inv, (y0 - oy + 1) * inv, (x1 - ox - 1) * inv,
+                           (y1 - oy - 1) * inv);
   }
 
   void EnsureTarget(int w, int h) {
@@ -861,18 +945,24 @@ class GlRenderer final : public Renderer {
   const GlApi& gl_;
   std::string description_;
   bool reversed_z_ = false;
-  // The main program without ([0]) and with ([1]) a texture: separate programs because llvmpipe
-  // would sample under a uniform branch anyway.
+  // The main program without and with a texture (separate programs because llvmpipe would
+  // sample under a uniform branch anyway), per influence variant.
   struct MainProgram {
     GlName program;
     GLint bones = -1, view_proj = -1, light_tex = -1, normal_offset = -1, ambient = -1,
           directional = -1, dir_to_light = -1, person = -1, shadow_rect = -1;
   };
-  MainProgram main_[2];
-  GlName shadow_program_;
-  GLint s_bones_ = -1, s_light_clip_ = -1;
-  SkinningMatrices rigid_bones_;
-  GlName shadow_map_, shadow_fbo_;
+  // Indexed 2 * influence variant + textured.
+  static constexpr int kNumMainPrograms = 2 * kInfluenceVariants;
+  MainProgram main_[kNumMainPrograms];
+  struct ShadowProgram {
+    GlName program;
+    GLint bones = -1, light_clip = -1;
+  };
+  ShadowProgram shadow_[kInfluenceVariants];
+  // SetBones' upload: three rows of four floats per joint (unused joints stay zero).
+  std::array<float, 12 * common::kNumJoints> bone_rows_{};
+  ShadowTarget shadow_full_, shadow_window_;
   std::vector<GpuMesh> meshes_;
   RenderTarget target_;
   std::vector<LutCacheEntry> lut_cache_;

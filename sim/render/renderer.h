@@ -19,7 +19,7 @@
 // encoded back to sRGB. Shadows: one orthographic depth map from the directional light over
 // Lighting's region, on a texel grid fixed in the world (no shimmer as people move), sampled
 // with hardware 2x2 PCF; each frame only the part under the shadow casters is cleared and
-// drawn. Back faces are culled, also in the shadow pass: meshes wind counter-clockwise seen
+// drawn (into a 256^2 window texture on the same texel grid when it fits, the full map if not). Back faces are culled, also in the shadow pass: meshes wind counter-clockwise seen
 // from outside and should be closed (an open sheet casts from its front side only).
 //
 // Depth precision: reversed z into a 32-bit float depth buffer (glClipControl, GL 4.5 or

@@ -13,18 +13,46 @@ inline constexpr int kAttribJoints = 5;
 inline constexpr int kAttribPart = 6;
 
 // Skinning shared by both vertex shaders. Rigid meshes carry joint 0 with weight 1 and get
-// T_world_mesh in u_bones[0], so one branch-free path serves both (llvmpipe runs both sides of
-// a branch under a mask, so a branch would cost the blend anyway).
+// T_world_mesh in bone 0, so one branch-free path serves both (llvmpipe runs both sides of a
+// branch under a mask, so a branch would cost the blend anyway). POSEBENCH_INFLUENCES (1, 2 or
+// 4) is the most non-zero weights any vertex of the mesh has (they come first, see Upload):
+// every bone read is a per-vertex gather in llvmpipe, so the unused ones are not read. Bones are
+// the top three rows of the rest -> world matrices (the fourth is 0 0 0 1): 12 gathered floats
+// per influence instead of 16.
 inline constexpr const char* kSkinningGlsl = R"(
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 4) in vec4 a_weights;
 layout(location = 5) in uvec4 a_joints;
-uniform mat4 u_bones[17];
-mat4 SkinMatrix() {
-  return a_weights.x * u_bones[a_joints.x] + a_weights.y * u_bones[a_joints.y] +
-         a_weights.z * u_bones[a_joints.z] + a_weights.w * u_bones[a_joints.w];
+uniform vec4 u_bones[3 * 17];
+vec4 r0, r1, r2;
+void BlendBones() {
+  uint j = 3u * a_joints.x;
+  r0 = a_weights.x * u_bones[j];
+  r1 = a_weights.x * u_bones[j + 1u];
+  r2 = a_weights.x * u_bones[j + 2u];
+#if POSEBENCH_INFLUENCES >= 2
+  j = 3u * a_joints.y;
+  r0 += a_weights.y * u_bones[j];
+  r1 += a_weights.y * u_bones[j + 1u];
+  r2 += a_weights.y * u_bones[j + 2u];
+#endif
+#if POSEBENCH_INFLUENCES >= 4
+  j = 3u * a_joints.z;
+  r0 += a_weights.z * u_bones[j];
+  r1 += a_weights.z * u_bones[j + 1u];
+  r2 += a_weights.z * u_bones[j + 2u];
+  j = 3u * a_joints.w;
+  r0 += a_weights.w * u_bones[j];
+  r1 += a_weights.w * u_bones[j + 1u];
+  r2 += a_weights.w * u_bones[j + 2u];
+#endif
 }
+vec3 SkinPoint(vec3 p) {
+  vec4 h = vec4(p, 1.0);
+  return vec3(dot(r0, h), dot(r1, h), dot(r2, h));
+}
+vec3 SkinVector(vec3 v) { return vec3(dot(r0.xyz, v), dot(r1.xyz, v), dot(r2.xyz, v)); }
 )";
 
 inline constexpr const char* kMainVertexGlsl = R"(
@@ -43,12 +71,12 @@ vec3 SrgbToLinear(vec3 c) {
   return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
 }
 void main() {
-  mat4 m = SkinMatrix();
-  vec4 world = m * vec4(a_position, 1.0);
-  vec3 n = normalize(mat3(m) * a_normal);
-  gl_Position = u_view_proj * world;
+  BlendBones();
+  vec3 world = SkinPoint(a_position);
+  vec3 n = normalize(SkinVector(a_normal));
+  gl_Position = u_view_proj * vec4(world, 1.0);
   // Normal offset keeps lit surfaces from shadowing themselves (acne) without a large bias.
-  v_shadow = (u_light_tex * vec4(world.xyz + n * u_normal_offset_m, 1.0)).xyz;
+  v_shadow = (u_light_tex * vec4(world + n * u_normal_offset_m, 1.0)).xyz;
   v_normal = n;
   v_color = SrgbToLinear(clamp(a_color, 0.0, 1.0));
   v_uv = a_uv;
@@ -100,7 +128,10 @@ void main() {
 
 inline constexpr const char* kShadowVertexGlsl = R"(
 uniform mat4 u_light_clip;  // world -> light clip space (orthographic)
-void main() { gl_Position = u_light_clip * (SkinMatrix() * vec4(a_position, 1.0)); }
+void main() {
+  BlendBones();
+  gl_Position = u_light_clip * vec4(SkinPoint(a_position), 1.0);
+}
 )";
 
 inline constexpr const char* kShadowFragmentGlsl = R"(
