@@ -66,7 +66,9 @@ enum class EndSite : std::uint8_t {
 inline constexpr int kNumEndSites = 7;
 
 enum class Dof : std::uint8_t {
-  // The 16 articulated DOF of paper 004, in its Table 1 order per limb.
+  // The 16 articulated DOF of paper 004. Its Table 1 lists flexion, rotation, adduction per
+  // limb; here each joint's DOF follow the composition order (flexion, abduction, rotation),
+  // and abduction is reported (adduction = -abduction; absolute errors are the same).
   kLShoulderFlexion,
   kLShoulderAbduction,
   kLShoulderRotation,

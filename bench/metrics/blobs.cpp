@@ -1,0 +1,83 @@
+#include "bench/metrics/blobs.h"
+
+#include <algorithm>
+#include <map>
+#include <tuple>
+
+namespace posebench::bench::metrics {
+
+std::vector<BlobMatch> MatchBlobs(const std::vector<TrueBlob>& truth,
+                                  const std::vector<EstimatedBlob>& estimated) {
+  struct Candidate {
+    double distance_sq;
+    int t, e;
+  };
+  std::vector<Candidate> candidates;
+  for (int t = 0; t < static_cast<int>(truth.size()); ++t) {
+    const TrueBlob& tb = truth[t];
+    const Eigen::Vector2d box_centre = 0.5 * (tb.box_min_px + tb.box_max_px);
+    for (int e = 0; e < static_cast<int>(estimated.size()); ++e) {
+      const Eigen::Vector2d& c = estimated[e].centre_px;
+      const bool inside = c.x() >= tb.box_min_px.x() && c.x() <= tb.box_max_px.x() &&
+                          c.y() >= tb.box_min_px.y() && c.y() <= tb.box_max_px.y();
+      if (inside) candidates.push_back({(c - box_centre).squaredNorm(), t, e});
+    }
+  }
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    return std::tie(a.distance_sq, a.t, a.e) < std::tie(b.distance_sq, b.t, b.e);
+  });
+  std::vector<bool> t_used(truth.size(), false), e_used(estimated.size(), false);
+  std::vector<BlobMatch> matches;
+  for (const Candidate& c : candidates) {
+    if (t_used[c.t] || e_used[c.e]) continue;
+    t_used[c.t] = true;
+    e_used[c.e] = true;
+    matches.push_back({c.t, c.e});
+  }
+  return matches;
+}
+
+BlobTrackingSummary BlobTracking(
+    const std::vector<std::optional<std::vector<EstimatedBlob>>>& estimated,
+    const std::vector<std::vector<TrueBlob>>& truth) {
+  POSEBENCH_METRICS_CHECK(estimated.size() == truth.size());
+  BlobTrackingSummary s;
+  s.frames_total = static_cast<int>(truth.size());
+  std::map<int, int> last_track_of_true_id;  // ordered: no unordered iteration anywhere
+  for (std::size_t f = 0; f < truth.size(); ++f) {
+    const std::vector<TrueBlob>& tf = truth[f];
+    for (std::size_t i = 0; i < tf.size(); ++i) {
+      for (std::size_t j = i + 1; j < tf.size(); ++j) POSEBENCH_METRICS_CHECK(tf[i].id != tf[j].id);
+      ++s.true_blobs_per_class[static_cast<int>(tf[i].blob_class)];
+    }
+    s.true_blobs += static_cast<int>(tf.size());
+    if (!estimated[f]) continue;
+    ++s.frames_with_estimate;
+    const std::vector<EstimatedBlob>& ef = *estimated[f];
+    s.estimated_blobs += static_cast<int>(ef.size());
+    for (const BlobMatch& m : MatchBlobs(tf, ef)) {
+      const TrueBlob& tb = tf[m.truth_index];
+      const EstimatedBlob& eb = ef[m.estimate_index];
+      const int tc = static_cast<int>(tb.blob_class);
+      const int ec = static_cast<int>(eb.blob_class);
+      ++s.matched;
+      ++s.matched_per_class[tc];
+      ++s.confusion[tc][ec];
+      s.correctly_classified += tc == ec ? 1 : 0;
+      const auto it = last_track_of_true_id.find(tb.id);
+      if (it != last_track_of_true_id.end() && it->second != eb.track_id) ++s.identity_switches;
+      last_track_of_true_id[tb.id] = eb.track_id;
+    }
+  }
+  s.missed = s.true_blobs - s.matched;
+  s.false_positives = s.estimated_blobs - s.matched;
+  s.detection_rate_percent = Percent(s.matched, s.true_blobs);
+  s.precision_percent = Percent(s.matched, s.estimated_blobs);
+  s.classification_accuracy_percent = Percent(s.correctly_classified, s.matched);
+  for (int c = 0; c < kNumBlobClasses; ++c) {
+    s.detection_rate_per_class_percent[c] = Percent(s.matched_per_class[c], s.true_blobs_per_class[c]);
+  }
+  return s;
+}
+
+}  // namespace posebench::bench::metrics

@@ -1,0 +1,87 @@
+// Skin-blob detection, classification and tracking, for paper 002 (Visual human-robot
+// communication in social settings), section II (hand and face tracking: blobs "classified
+// into face and hands", "left and right hands are also classified separately") and section III
+// ("The proposed approach has been successful in classifying up to twelve observed tracks and it
+// also managed to maintain its belief over the whole sequence"). The paper reports these only
+// qualitatively (Figures 4-5), so the figures here are posebench's, in the usual
+// multi-object-tracking form (CLEAR MOT, Bernardin and Stiefelhagen 2008):
+//   - Matching per frame: an estimated blob can match a true blob when its centre lies in the
+//     true blob's box (inclusive). The skin tracker reports blob centres (ellipse centres), not
+//     boxes, so centre-in-box is used rather than IoU. Candidate pairs are taken greedily by
+//     increasing squared distance from the estimated centre to the box centre, ties by true
+//     blob index then estimated blob index; each blob is matched at most once. Deterministic.
+//   - Detection rate (recall) = matched / true blobs over all frames; a frame without an
+//     estimate (nullopt) leaves all its true blobs missed, so it counts against the rate.
+//   - Precision = matched / estimated blobs.
+//   - Classification accuracy = matched pairs whose classes agree / matched pairs.
+//   - Identity switch: a true blob matched to a track id different from the track id it was
+//     last matched to (in any earlier frame; unmatched frames in between do not reset it).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "bench/metrics/stats.h"
+
+namespace posebench::bench::metrics {
+
+enum class BlobClass : std::uint8_t { kFace, kLeftHand, kRightHand };
+inline constexpr int kNumBlobClasses = 3;
+
+/// A ground-truth skin blob in the image: a person's face or hand, pixels.
+struct TrueBlob {
+  int id = 0;  ///< stable over the sequence (e.g. person * 3 + class); unique within a frame
+  BlobClass blob_class = BlobClass::kFace;
+  Eigen::Vector2d box_min_px = Eigen::Vector2d::Zero();  ///< (x, y) of the box's corners
+  Eigen::Vector2d box_max_px = Eigen::Vector2d::Zero();
+};
+
+/// A blob an estimator reports: its track id, the class it believes, and its centre.
+struct EstimatedBlob {
+  int track_id = 0;
+  BlobClass blob_class = BlobClass::kFace;
+  Eigen::Vector2d centre_px = Eigen::Vector2d::Zero();
+};
+
+struct BlobMatch {
+  int truth_index;
+  int estimate_index;
+};
+
+/// One frame's matching (see the file comment), in the order the pairs were taken.
+std::vector<BlobMatch> MatchBlobs(const std::vector<TrueBlob>& truth,
+                                  const std::vector<EstimatedBlob>& estimated);
+
+struct BlobTrackingSummary {
+  int frames_total = 0;
+  int frames_with_estimate = 0;
+  int true_blobs = 0;       ///< over all frames
+  int estimated_blobs = 0;  ///< over all frames with an estimate
+  int matched = 0;
+  int missed = 0;           ///< true_blobs - matched
+  int false_positives = 0;  ///< estimated_blobs - matched
+  double detection_rate_percent = kNaN;  ///< 100 * matched / true_blobs
+  double precision_percent = kNaN;       ///< 100 * matched / estimated_blobs
+  int correctly_classified = 0;
+  double classification_accuracy_percent = kNaN;  ///< 100 * correctly_classified / matched
+  /// confusion[true class][estimated class] over matched pairs.
+  std::array<std::array<int, kNumBlobClasses>, kNumBlobClasses> confusion{};
+  /// Per true class: true blobs, matched, and the detection rate.
+  std::array<int, kNumBlobClasses> true_blobs_per_class{};
+  std::array<int, kNumBlobClasses> matched_per_class{};
+  std::array<double, kNumBlobClasses> detection_rate_per_class_percent{kNaN, kNaN, kNaN};
+  int identity_switches = 0;
+};
+
+/// Blob detection, classification and identity figures over a sequence (see the file
+/// comment). estimated[f] is nullopt when the estimator gave nothing in frame f (an empty list
+/// is a valid answer: no blobs). Sizes must match; true ids must be unique within a frame.
+BlobTrackingSummary BlobTracking(
+    const std::vector<std::optional<std::vector<EstimatedBlob>>>& estimated,
+    const std::vector<std::vector<TrueBlob>>& truth);
+
+}  // namespace posebench::bench::metrics
