@@ -37,6 +37,7 @@ struct World::Impl {
     std::unique_ptr<Motion> motion;
     FloorPlacement placement;
     MeshId mesh = -1;
+    MeshId shadow_mesh = -1;  // Avatar::shadow_mesh when it has one
     SkinningMatrices skinning;
   };
   std::vector<Person> people;
@@ -201,6 +202,9 @@ std::unique_ptr<World> World::Create(const Scenario& scenario, const WorldOption
     person.placement.z_m = spec.start_z_m;
     person.placement.yaw_rad = common::DegToRad(spec.start_yaw_deg);
     person.mesh = r.Upload(person.avatar.mesh);
+    if (!person.avatar.shadow_mesh.positions.empty()) {
+      person.shadow_mesh = r.Upload(person.avatar.shadow_mesh);
+    }
     impl->people.push_back(std::move(person));
   }
 
@@ -317,6 +321,7 @@ void World::RenderFrame(int index, WorldFrame* out) {
   for (std::size_t i = 0; i < w.people.size(); ++i) {
     DrawItem item;
     item.mesh = w.people[i].mesh;
+    item.shadow_mesh = w.people[i].shadow_mesh;
     item.skinning = &w.people[i].skinning;
     item.person_id = static_cast<std::uint8_t>(i + 1);
     w.items.push_back(item);

@@ -1,7 +1,9 @@
-// Renderer throughput: frames per second (items/s) for the sizes the bench uses, with a
-// ~12k-triangle skinned, textured figure on a textured floor, shadows on, full read-back
-// (colour, depth, part and person labels). The figure is generated here (capsules around the
-// posebench skeleton) so the benchmark does not depend on the avatar assets.
+// Renderer throughput: frames per second (items/s) for the sizes the bench uses, with the
+// "default" avatar of sim/avatar (BuildAvatar: ~18k triangles, skinned, textured) on a textured
+// floor, shadows on and cast by the avatar's coarse shadow proxy (Avatar::shadow_mesh, as
+// sim/world draws people), full read-back (colour, depth, part and person labels). The
+// *FullMeshShadow variants cast with the full mesh instead, for comparison; *Capsules keeps the
+// earlier ~12k-triangle capsule figure (no proxy) for continuity with older figures.
 //
 // Two cores: run two processes, one per core, e.g.
 //   taskset -c 0 posebench_micro --benchmark_filter=Render & taskset -c 1 posebench_micro ...
@@ -9,6 +11,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <string>
@@ -19,6 +22,8 @@
 #include "algorithms/common/anthropometry.h"
 #include "algorithms/common/camera.h"
 #include "algorithms/common/skeleton.h"
+#include "sim/avatar/avatar.h"
+#include "sim/avatar/avatar_preset.h"
 #include "sim/mesh.h"
 #include "sim/render/renderer.h"
 #include "sim/skinning.h"
@@ -89,9 +94,26 @@ struct Figure {
   common::SkeletonModel model;
   double root_height = 0;
   Mesh mesh;
+  Mesh shadow_mesh;  // empty: casts with mesh
 };
 
-Figure MakeFigure() {
+Figure MakeAvatarFigure() {
+  Figure f;
+  const AvatarPreset* preset = FindAvatarPreset("default");
+  Avatar avatar;
+  std::string error;
+  if (preset == nullptr || !BuildAvatar(*preset, AvatarMeshOptions{}, &avatar, nullptr, &error)) {
+    std::fprintf(stderr, "render_benchmark: the default avatar failed: %s\n", error.c_str());
+    std::abort();
+  }
+  f.model = avatar.skeleton;
+  f.root_height = avatar.rest_root_height_m;
+  f.mesh = std::move(avatar.mesh);
+  f.shadow_mesh = std::move(avatar.shadow_mesh);
+  return f;
+}
+
+Figure MakeCapsuleFigure() {
   Figure f;
   common::Anthropometry anthro;
   const common::SegmentLengths lengths = anthro.Lengths();
@@ -145,9 +167,11 @@ Eigen::Isometry3d LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& targ
   return T;
 }
 
+enum class Caster { kProxy, kFullMesh, kCapsules };
+
 void RunRenderBenchmark(benchmark::State& state, const common::CameraModel& camera,
                         const Eigen::Isometry3d& T_world_camera, const char* dump_name,
-                        bool shadows = true) {
+                        bool shadows = true, Caster caster = Caster::kProxy) {
   RendererOptions options;
   options.shadows = shadows;
   std::string error;
@@ -156,13 +180,17 @@ void RunRenderBenchmark(benchmark::State& state, const common::CameraModel& came
     state.SkipWithError(error.c_str());
     return;
   }
-  static const Figure figure = MakeFigure();
+  static const Figure avatar = MakeAvatarFigure();
+  static const Figure capsules = MakeCapsuleFigure();
+  const Figure& figure = caster == Caster::kCapsules ? capsules : avatar;
   static const Mesh floor = MakeFloor();
   DrawItem floor_item;
   floor_item.mesh = renderer->Upload(floor);
   floor_item.casts_shadow = false;
   DrawItem person;
   person.mesh = renderer->Upload(figure.mesh);
+  const bool proxy = caster == Caster::kProxy && !figure.shadow_mesh.positions.empty();
+  if (proxy) person.shadow_mesh = renderer->Upload(figure.shadow_mesh);
   person.person_id = 1;
   SkinningMatrices bones;
   person.skinning = &bones;
@@ -196,6 +224,10 @@ void RunRenderBenchmark(benchmark::State& state, const common::CameraModel& came
   state.SetItemsProcessed(state.iterations());
   state.counters["triangles"] =
       static_cast<double>(figure.mesh.NumTriangles() + floor.NumTriangles());
+  state.counters["shadow_triangles"] =
+      static_cast<double>(!shadows ? 0
+                          : proxy  ? figure.shadow_mesh.NumTriangles()
+                                   : figure.mesh.NumTriangles());
   state.SetLabel(renderer->Description());
   if (const char* dir = std::getenv("POSEBENCH_RENDER_BENCH_DUMP"); dir && *dir) {
     // A fixed frame, whatever the iteration count, so dumps of two runs can be compared.
@@ -229,15 +261,31 @@ void BM_RenderFisheye640x480(benchmark::State& state) {
                      "fisheye640");
 }
 
-// For reference: what the shadow pass costs (the figure is drawn twice with it).
+// For reference: what the shadow pass costs, with the proxy and with the full mesh casting.
 void BM_RenderPinhole320x240NoShadows(benchmark::State& state) {
   RunRenderBenchmark(state, common::PinholeCamera::KinectV1().Scaled(320, 240), kFrontCamera,
                      "pinhole320_noshadow", /*shadows=*/false);
 }
+void BM_RenderPinhole320x240FullMeshShadow(benchmark::State& state) {
+  RunRenderBenchmark(state, common::PinholeCamera::KinectV1().Scaled(320, 240), kFrontCamera,
+                     "pinhole320_fullshadow", true, Caster::kFullMesh);
+}
+void BM_RenderPinhole640x480FullMeshShadow(benchmark::State& state) {
+  RunRenderBenchmark(state, common::PinholeCamera::KinectV1(), kFrontCamera,
+                     "pinhole640_fullshadow", true, Caster::kFullMesh);
+}
+// The capsule figure of earlier versions of this benchmark (12.6k triangles, no proxy).
+void BM_RenderPinhole320x240Capsules(benchmark::State& state) {
+  RunRenderBenchmark(state, common::PinholeCamera::KinectV1().Scaled(320, 240), kFrontCamera,
+                     "pinhole320_capsules", true, Caster::kCapsules);
+}
 
 BENCHMARK(BM_RenderPinhole320x240)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_RenderPinhole320x240NoShadows)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RenderPinhole320x240FullMeshShadow)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RenderPinhole320x240Capsules)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_RenderPinhole640x480)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RenderPinhole640x480FullMeshShadow)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_RenderFisheye640x480)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -619,7 +619,9 @@ struct Grid {
   Vec3 Pos(int i, int j, int k) const { return origin + h * Vec3(i, j, k); }
 };
 
-void Polygonise(const BodyField& field, const Grid& g, int refine, Mesh* mesh) {
+// Marching cubes of the level set field = -inset (inset >= 0 moves the surface inwards); g.f
+// holds field + inset at the grid points.
+void Polygonise(const BodyField& field, const Grid& g, int refine, double inset, Mesh* mesh) {
   const CaseTable& table = Table();
   // One vertex per crossing grid edge, shared by the four cells around it: the mesh is welded
   // by construction.
@@ -638,7 +640,7 @@ void Polygonise(const BodyField& field, const Grid& g, int refine, Mesh* mesh) {
     // Regula falsi on the true field: the grid's linear guess is off by up to a few mm where
     // the field curves (fingers, nose, blends).
     for (int it = 0; it < refine; ++it) {
-      const double ft = field.Eval(p0 + t * (p1 - p0));
+      const double ft = field.Eval(p0 + t * (p1 - p0)) + inset;
       if ((ft < 0.0) == (f0 < 0.0)) {
         ta = t;
         f0 = ft;
@@ -759,6 +761,53 @@ enum class Region { kSkin, kShirtTorso, kShirtArm, kTrousersPelvis, kTrousersLeg
 
 float Fold(double x, double z) { return static_cast<float>(std::abs(std::atan2(x, z)) / kPi); }
 
+// Width of the skin-weight blend across a joint, metres per unit of stature / 1.75 m.
+constexpr double kSkinBlendPerKh = 0.022;
+
+// Skin weights at rest-frame point p (on or near the surface): every primitive near the surface
+// here votes for its joints with a kernel of its distance excess over the closest one, so weights
+// fade across the fillet between two segments instead of jumping at the label boundary. Returns
+// the closest primitive; d is scratch (one distance per primitive). tau: width of the weight blend
+// across a joint, metres. Used for the body and its shadow proxy alike.
+std::size_t SkinAt(const BodyField& field, const Vec3& p, double tau, std::vector<double>* dist,
+                   SkinInfluence* out) {
+  const auto& prims = field.prims();
+  std::vector<double>& d = *dist;
+  d.resize(prims.size());
+  std::size_t best = 0;
+  for (std::size_t i = 0; i < prims.size(); ++i) {
+    d[i] = field.PrimDistance(i, p);
+    if (d[i] < d[best]) best = i;
+  }
+  std::array<double, common::kNumJoints> w{};
+  for (std::size_t i = 0; i < prims.size(); ++i) {
+    const double x = (d[i] - d[best]) / tau;
+    if (x >= 1.0) continue;
+    PrimJointWeights(prims[i], p.y(), &w, (1.0 - x) * (1.0 - x));
+  }
+  int dom = 0;
+  for (int j = 1; j < common::kNumJoints; ++j) {
+    if (w[j] > w[dom]) dom = j;
+  }
+  // Blending between bones that do not meet (left and right thigh at the crotch, arm and
+  // hip) would drag skin across the body; keep the dominant bone and its neighbours only.
+  std::array<std::pair<double, int>, common::kNumJoints> cand;
+  for (int j = 0; j < common::kNumJoints; ++j) {
+    const bool keep = Adjacent(static_cast<Joint>(j), static_cast<Joint>(dom)) && w[j] > 1e-3;
+    cand[j] = {keep ? w[j] : 0.0, j};
+  }
+  std::sort(cand.begin(), cand.end(), [](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first > b.first : a.second < b.second;
+  });
+  double sum = 0;
+  for (int k = 0; k < 4; ++k) sum += cand[k].first;
+  for (int k = 0; k < 4; ++k) {
+    out->joint[k] = static_cast<std::uint8_t>(cand[k].first > 0 ? cand[k].second : cand[0].second);
+    out->weight[k] = static_cast<float>(cand[k].first / sum);
+  }
+  return best;
+}
+
 void LabelSkinDress(const BodyField& field, const AvatarPreset& preset, double kh, Mesh* mesh) {
   const auto& prims = field.prims();
   const Landmarks& lm = field.landmarks();
@@ -768,7 +817,7 @@ void LabelSkinDress(const BodyField& field, const AvatarPreset& preset, double k
   mesh->colors.resize(n);
   mesh->uvs.resize(n);
   std::vector<double> d(prims.size());
-  const double tau = 0.022 * kh;  // width of the weight blend across a joint, metres
+  const double tau = kSkinBlendPerKh * kh;  // width of the weight blend across a joint, metres
   const AvatarAppearance& look = preset.look;
   const Eigen::Vector3f white(1, 1, 1);
   using A = AvatarAtlas;
@@ -776,46 +825,11 @@ void LabelSkinDress(const BodyField& field, const AvatarPreset& preset, double k
 
   for (std::size_t v = 0; v < n; ++v) {
     const Vec3 p = mesh->positions[v].cast<double>();
-    std::size_t best = 0;
-    for (std::size_t i = 0; i < prims.size(); ++i) {
-      d[i] = field.PrimDistance(i, p);
-      if (d[i] < d[best]) best = i;
-    }
+    const std::size_t best = SkinAt(field, p, tau, &d, &mesh->skin[v]);
     const Prim& bp = prims[best];
     Segment seg = bp.segment;
     if (bp.kind == Kind::kTrunk && p.y() < lm.waist_y) seg = Segment::kPelvis;
     mesh->part_ids[v] = static_cast<std::uint8_t>(seg);
-
-    // Skin weights: every primitive near the surface here votes for its joints with a kernel
-    // of its distance excess over the closest one, so weights fade across the fillet between
-    // two segments instead of jumping at the label boundary.
-    std::array<double, common::kNumJoints> w{};
-    for (std::size_t i = 0; i < prims.size(); ++i) {
-      const double x = (d[i] - d[best]) / tau;
-      if (x >= 1.0) continue;
-      PrimJointWeights(prims[i], p.y(), &w, (1.0 - x) * (1.0 - x));
-    }
-    int dom = 0;
-    for (int j = 1; j < common::kNumJoints; ++j) {
-      if (w[j] > w[dom]) dom = j;
-    }
-    // Blending between bones that do not meet (left and right thigh at the crotch, arm and
-    // hip) would drag skin across the body; keep the dominant bone and its neighbours only.
-    std::array<std::pair<double, int>, common::kNumJoints> cand;
-    for (int j = 0; j < common::kNumJoints; ++j) {
-      const bool keep = Adjacent(static_cast<Joint>(j), static_cast<Joint>(dom)) && w[j] > 1e-3;
-      cand[j] = {keep ? w[j] : 0.0, j};
-    }
-    std::sort(cand.begin(), cand.end(), [](const auto& a, const auto& b) {
-      return a.first != b.first ? a.first > b.first : a.second < b.second;
-    });
-    double sum = 0;
-    for (int k = 0; k < 4; ++k) sum += cand[k].first;
-    SkinInfluence& s = mesh->skin[v];
-    for (int k = 0; k < 4; ++k) {
-      s.joint[k] = static_cast<std::uint8_t>(cand[k].first > 0 ? cand[k].second : cand[0].second);
-      s.weight[k] = static_cast<float>(cand[k].first / sum);
-    }
 
     // Dressing.
     Region region = Region::kSkin;
@@ -1049,10 +1063,76 @@ bool AvatarMeshOptions::IsValid(std::string* error) const {
   if (smoothing_iterations < 0 || smoothing_iterations > 50)
     return fail("smoothing_iterations must be in [0, 50]");
   if (refine_iterations < 0 || refine_iterations > 10) return fail("refine_iterations must be in [0, 10]");
+  if (!(shadow_proxy_voxel_scale == 0.0 ||
+        (shadow_proxy_voxel_scale >= 1.0 && shadow_proxy_voxel_scale <= 8.0)))
+    return fail("shadow_proxy_voxel_scale must be 0 (no proxy) or in [1, 8]");
+  if (!(shadow_proxy_inset_cells >= 0.0 && shadow_proxy_inset_cells <= 1.0))
+    return fail("shadow_proxy_inset_cells must be in [0, 1]");
   if (texture_size < 128 || texture_size > 4096 || (texture_size & (texture_size - 1)) != 0)
     return fail("texture_size must be a power of two in [128, 4096]");
   return true;
 }
+
+namespace {
+
+// A grid of cell h around the field's bounds (pad cells beyond them) holding field + inset.
+Grid SampleField(const BodyField& field, double h, double pad_cells, double inset) {
+  Grid g;
+  g.h = h;
+  const Eigen::AlignedBox3d box = field.Bounds();
+  const Vec3 pad = Vec3::Constant(pad_cells * h);
+  g.origin = box.min() - pad;
+  const Vec3 ext = box.max() + pad - g.origin;
+  g.nx = static_cast<int>(std::ceil(ext.x() / h)) + 1;
+  g.ny = static_cast<int>(std::ceil(ext.y() / h)) + 1;
+  g.nz = static_cast<int>(std::ceil(ext.z() / h)) + 1;
+  g.f.resize(static_cast<std::size_t>(g.nx) * g.ny * g.nz);
+  for (int k = 0; k < g.nz; ++k)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i)
+        g.f[g.Index(i, j, k)] = static_cast<float>(field.Eval(g.Pos(i, j, k)) + inset);
+  return g;
+}
+
+// Area-weighted face normals, unit (the +Y axis where a vertex's faces cancel).
+void FaceNormals(Mesh* mesh) {
+  std::vector<Eigen::Vector3f>& n = mesh->normals;
+  n.assign(mesh->positions.size(), Eigen::Vector3f::Zero());
+  for (std::size_t t = 0; t + 2 < mesh->indices.size(); t += 3) {
+    const auto& p0 = mesh->positions[mesh->indices[t]];
+    const Eigen::Vector3f fn = (mesh->positions[mesh->indices[t + 1]] - p0)
+                                   .cross(mesh->positions[mesh->indices[t + 2]] - p0);
+    for (int e = 0; e < 3; ++e) n[mesh->indices[t + e]] += fn;
+  }
+  for (auto& v : n) v = v.norm() > 0.0f ? v.normalized() : Eigen::Vector3f(0, 1, 0);
+}
+
+// The shadow-caster proxy (Avatar::shadow_mesh): marching cubes of the same field on cells
+// options.shadow_proxy_voxel_scale times coarser, of the level set inset inside the surface,
+// vertices refined onto that level set. Skin weights come from SkinAt at the point of the true
+// surface nearest each vertex (one field-gradient step outwards), as for the body's own vertices.
+void BuildShadowProxy(const BodyField& field, const AvatarMeshOptions& options, double h,
+                      double kh, const std::string& name, Mesh* proxy) {
+  const double hp = options.shadow_proxy_voxel_scale * h;
+  const double inset = options.shadow_proxy_inset_cells * hp;
+  const Grid g = SampleField(field, hp, 1.5, inset);
+  Mesh& m = *proxy;
+  m = Mesh();
+  m.name = name + "_shadow";
+  Polygonise(field, g, options.refine_iterations, inset, &m);
+  FaceNormals(&m);
+  m.colors.assign(m.positions.size(), Eigen::Vector3f(1, 1, 1));
+  m.skin.resize(m.positions.size());
+  std::vector<double> d;
+  for (std::size_t v = 0; v < m.positions.size(); ++v) {
+    const Vec3 p = m.positions[v].cast<double>();
+    const Vec3 gr = field.Gradient(p, 0.25 * h);
+    const Vec3 q = gr.norm() > 1e-6 ? Vec3(p + inset * gr.normalized()) : p;
+    SkinAt(field, q, kSkinBlendPerKh * kh, &d, &m.skin[v]);
+  }
+}
+
+}  // namespace
 
 bool BuildAvatar(const AvatarPreset& preset, const AvatarMeshOptions& options, Avatar* out,
                  AvatarBuildSummary* summary, std::string* error) {
@@ -1076,23 +1156,11 @@ bool BuildAvatar(const AvatarPreset& preset, const AvatarMeshOptions& options, A
   const double h = options.voxel_m > 0.0 ? options.voxel_m : H / 110.0;
 
   const BodyField field(preset, a.skeleton, a.lengths, a.rest_root_height_m, h);
-  Grid g;
-  g.h = h;
-  const Eigen::AlignedBox3d box = field.Bounds();
-  const Vec3 pad = Vec3::Constant(2.5 * h);
-  g.origin = box.min() - pad;
-  const Vec3 ext = box.max() + pad - g.origin;
-  g.nx = static_cast<int>(std::ceil(ext.x() / h)) + 1;
-  g.ny = static_cast<int>(std::ceil(ext.y() / h)) + 1;
-  g.nz = static_cast<int>(std::ceil(ext.z() / h)) + 1;
-  g.f.resize(static_cast<std::size_t>(g.nx) * g.ny * g.nz);
-  for (int k = 0; k < g.nz; ++k)
-    for (int j = 0; j < g.ny; ++j)
-      for (int i = 0; i < g.nx; ++i) g.f[g.Index(i, j, k)] = static_cast<float>(field.Eval(g.Pos(i, j, k)));
+  const Grid g = SampleField(field, h, 2.5, 0.0);
 
   Mesh& mesh = a.mesh;
   mesh.name = "avatar_" + preset.name;
-  Polygonise(field, g, options.refine_iterations, &mesh);
+  Polygonise(field, g, options.refine_iterations, 0.0, &mesh);
   TaubinSmooth(options.smoothing_iterations, &mesh);
   mesh.normals.resize(mesh.positions.size());
   // Face normals as the fallback where the field's gradient vanishes (exactly between blends).
@@ -1114,9 +1182,13 @@ bool BuildAvatar(const AvatarPreset& preset, const AvatarMeshOptions& options, A
   LabelSkinDress(field, preset, kh, &mesh);
   mesh.texture = MakeTexture(preset, field.landmarks(), kh, options.texture_size);
 
+  if (options.shadow_proxy_voxel_scale > 0.0) {
+    BuildShadowProxy(field, options, h, kh, mesh.name, &a.shadow_mesh);
+  }
+
   std::string manifold_error;
   const bool closed = IsClosedManifold(mesh, &manifold_error);
-  if (!mesh.IsValid(&why)) {
+  if (!mesh.IsValid(&why) || (!a.shadow_mesh.positions.empty() && !a.shadow_mesh.IsValid(&why))) {
     if (error) *error = "avatar preset '" + preset.name + "': " + why;
     return false;
   }
@@ -1125,9 +1197,11 @@ bool BuildAvatar(const AvatarPreset& preset, const AvatarMeshOptions& options, A
     summary->triangles = static_cast<int>(mesh.NumTriangles());
     summary->closed = closed;
     summary->voxel_m = h;
+    summary->shadow_triangles = static_cast<int>(a.shadow_mesh.NumTriangles());
     summary->message = "avatar '" + preset.name + "': " + std::to_string(summary->vertices) +
                        " vertices, " + std::to_string(summary->triangles) + " triangles, " +
-                       (closed ? "closed" : "NOT closed (" + manifold_error + ")");
+                       (closed ? "closed" : "NOT closed (" + manifold_error + ")") +
+                       ", shadow proxy " + std::to_string(summary->shadow_triangles) + " triangles";
   }
   *out = std::move(a);
   return true;

@@ -34,6 +34,17 @@ struct AvatarMeshOptions {
   int refine_iterations = 2;
   /// Edge of the square texture atlas in texels (power of two, 128..4096).
   int texture_size = 512;
+  /// Shadow-caster proxy (Avatar::shadow_mesh): marching cubes of the same body on cells this
+  /// many times voxel_m (1..8; 0 = build none). 2.5 gives about 2.6k triangles for the default
+  /// body, against ~18k for the mesh.
+  double shadow_proxy_voxel_scale = 2.5;
+  /// How far inside the body's surface the proxy lies, in proxy cells (0..1; 0.1 = 4 mm for the
+  /// default body). Its vertices lie on that inset level set and its flat facets inside convex
+  /// parts; the inset keeps the facets across hollows (armpits, crotch, fillets) from cutting
+  /// outside the true surface, where they would shadow the body's own lit side (acne). Every
+  /// millimetre also shrinks the floor shadow by one, hence small (measured: 0.1 gives no
+  /// darker body pixel and ~0.2% of a 640x480 frame changed, 0.5 visibly thinner shadows).
+  double shadow_proxy_inset_cells = 0.1;
 
   bool IsValid(std::string* error) const;
 };
@@ -47,6 +58,11 @@ struct Avatar {
   double rest_root_height_m = 0.0;
   /// Rest frame, skinned (Mesh::skin), part_ids (common::Segment values), colours, uvs, texture.
   Mesh mesh;
+  /// A coarse copy of the body for the renderer's shadow pass (DrawItem::shadow_mesh): rest
+  /// frame, skinned on the same joints with weights computed as for `mesh`, slightly inside its
+  /// surface; white, no uvs, part ids or texture. Empty when none was built (avatars loaded from
+  /// files, or AvatarMeshOptions::shadow_proxy_voxel_scale = 0): cast with `mesh` then.
+  Mesh shadow_mesh;
 };
 
 struct AvatarBuildSummary {
@@ -54,6 +70,7 @@ struct AvatarBuildSummary {
   int triangles = 0;
   bool closed = false;  ///< every edge shared by exactly two triangles, in opposite directions
   double voxel_m = 0.0;  ///< the cell size used
+  int shadow_triangles = 0;  ///< of Avatar::shadow_mesh (0: none)
   std::string message;  ///< one line for logs
 };
 

@@ -602,34 +602,56 @@ class GlRenderer final : public Renderer {
 
   void ComputeItemBounds(const std::vector<DrawItem>& items) {
     bounds_.resize(items.size());
+    shadow_bounds_.resize(items.size());
     for (std::size_t i = 0; i < items.size(); ++i) {
       const DrawItem& item = items[i];
       assert(ValidMesh(item) && "DrawItem::mesh is not an id this renderer returned");
+      assert((item.shadow_mesh < 0 || ValidId(item.shadow_mesh)) &&
+             "DrawItem::shadow_mesh is not an id this renderer returned");
       if (!ValidMesh(item)) {  // release builds: draw nothing for it (an empty sphere)
-        bounds_[i] = {Eigen::Vector3d::Zero(), -1.0};
+        bounds_[i] = shadow_bounds_[i] = {Eigen::Vector3d::Zero(), -1.0};
         continue;
       }
-      const GpuMesh& m = meshes_[item.mesh];
-      const Eigen::Vector3d c = m.center.cast<double>();
-      if (item.skinning == nullptr || !m.skinned) {
-        bounds_[i] = {item.T_world_mesh.cast<double>() * c, m.radius};
-        continue;
+      bounds_[i] = MeshBounds(item, meshes_[item.mesh]);
+      if (item.shadow_mesh < 0) {
+        shadow_bounds_[i] = bounds_[i];
+      } else if (!ValidId(item.shadow_mesh)) {
+        shadow_bounds_[i] = {Eigen::Vector3d::Zero(), -1.0};  // release builds: no shadow
+      } else {
+        const GpuMesh& proxy = meshes_[item.shadow_mesh];
+        assert((item.skinning == nullptr || proxy.skinned == meshes_[item.mesh].skinned) &&
+               "a skinned item's shadow_mesh must be skinned too (and a rigid item's rigid)");
+        shadow_bounds_[i] = MeshBounds(item, proxy);
       }
-      // World points are convex blends of rigid images M_j v, each within radius of M_j c.
-      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-      for (int j : m.joints) {
-        const Eigen::Matrix4d mj = (*item.skinning)[j].cast<double>();
-        mean += mj.topLeftCorner<3, 3>() * c + mj.topRightCorner<3, 1>();
-      }
-      mean /= std::max<std::size_t>(1, m.joints.size());
-      double spread = 0;
-      for (int j : m.joints) {
-        const Eigen::Matrix4d mj = (*item.skinning)[j].cast<double>();
-        spread = std::max(spread,
-                          (mj.topLeftCorner<3, 3>() * c + mj.topRightCorner<3, 1>() - mean).norm());
-      }
-      bounds_[i] = {mean, m.radius + spread};
     }
+  }
+
+  // The world-space bounding sphere of mesh m placed as item places its mesh.
+  static Sphere MeshBounds(const DrawItem& item, const GpuMesh& m) {
+    const Eigen::Vector3d c = m.center.cast<double>();
+    if (item.skinning == nullptr || !m.skinned) {
+      return {item.T_world_mesh.cast<double>() * c, m.radius};
+    }
+    // World points are convex blends of rigid images M_j v, each within radius of M_j c.
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (int j : m.joints) {
+      const Eigen::Matrix4d mj = (*item.skinning)[j].cast<double>();
+      mean += mj.topLeftCorner<3, 3>() * c + mj.topRightCorner<3, 1>();
+    }
+    mean /= std::max<std::size_t>(1, m.joints.size());
+    double spread = 0;
+    for (int j : m.joints) {
+      const Eigen::Matrix4d mj = (*item.skinning)[j].cast<double>();
+      spread = std::max(spread,
+                        (mj.topLeftCorner<3, 3>() * c + mj.topRightCorner<3, 1>() - mean).norm());
+    }
+    return {mean, m.radius + spread};
+  }
+
+  bool ValidId(MeshId id) const { return id >= 0 && id < static_cast<int>(meshes_.size()); }
+  // The mesh the shadow pass draws for item (valid once shadow_bounds_ is non-empty for it).
+  static MeshId ShadowMeshId(const DrawItem& item) {
+    return item.shadow_mesh >= 0 ? item.shadow_mesh : item.mesh;
   }
 
   bool ValidMesh(const DrawItem& item) const {
@@ -756,9 +778,10 @@ class GlRenderer final : public Renderer {
     int x0 = s, y0 = s, x1 = 0, y1 = 0;
     const double sx = light_clip.block<1, 3>(0, 0).norm(), sy = light_clip.block<1, 3>(1, 0).norm();
     for (std::size_t i = 0; i < items.size(); ++i) {
-      if (!items[i].casts_shadow || bounds_[i].radius < 0) continue;
-      const Eigen::Vector4d q = light_clip * bounds_[i].center.homogeneous();
-      const double rx = bounds_[i].radius * sx, ry = bounds_[i].radius * sy;
+      const Sphere& b = shadow_bounds_[i];
+      if (!items[i].casts_shadow || b.radius < 0) continue;
+      const Eigen::Vector4d q = light_clip * b.center.homogeneous();
+      const double rx = b.radius * sx, ry = b.radius * sy;
       // NDC -> texels, widened by two texels for the filter footprint and rounding.
       x0 = std::min(x0, static_cast<int>(std::floor((q.x() - rx + 1.0) * 0.5 * s)) - 2);
       x1 = std::max(x1, static_cast<int>(std::ceil((q.x() + rx + 1.0) * 0.5 * s)) + 2);
@@ -804,9 +827,10 @@ class GlRenderer final : public Renderer {
       gl_.UniformMatrix4fv(sp.light_clip, 1, GL_FALSE, m.data());
     }
     int current = kInfluenceVariants - 1;
-    for (const DrawItem& item : items) {
-      if (!item.casts_shadow || !ValidMesh(item)) continue;
-      const GpuMesh& mesh = meshes_[item.mesh];
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const DrawItem& item = items[i];
+      if (!item.casts_shadow || shadow_bounds_[i].radius < 0) continue;
+      const GpuMesh& mesh = meshes_[ShadowMeshId(item)];
       if (mesh.variant != current) {
         gl_.UseProgram(shadow_[mesh.variant].program.get());
         current = mesh.variant;
@@ -968,6 +992,7 @@ class GlRenderer final : public Renderer {
   std::vector<LutCacheEntry> lut_cache_;
   std::vector<double> key_scratch_;
   std::vector<Sphere> bounds_;
+  std::vector<Sphere> shadow_bounds_;  // of the mesh each item casts with (ShadowMeshId)
   cv::Mat rgba_, labels_, depth_raw_;
 };
 

@@ -19,8 +19,12 @@
 // encoded back to sRGB. Shadows: one orthographic depth map from the directional light over
 // Lighting's region, on a texel grid fixed in the world (no shimmer as people move), sampled
 // with hardware 2x2 PCF; each frame only the part under the shadow casters is cleared and
-// drawn (into a 256^2 window texture on the same texel grid when it fits, the full map if not). Back faces are culled, also in the shadow pass: meshes wind counter-clockwise seen
-// from outside and should be closed (an open sheet casts from its front side only).
+// drawn (into a 256^2 window texture on the same texel grid when it fits, the full map if not).
+// An item may name a coarser shadow-caster proxy (DrawItem::shadow_mesh) that the shadow pass
+// draws instead of its mesh: llvmpipe's depth pass costs ~70 ns per caster triangle, which for a
+// detailed avatar is most of a small frame. Back faces are culled, also in the shadow pass:
+// meshes wind counter-clockwise seen from outside and should be closed (an open sheet casts from
+// its front side only).
 //
 // Depth precision: reversed z into a 32-bit float depth buffer (glClipControl, GL 4.5 or
 // ARB_clip_control), so z-depth is exact to ~1e-7 relative at any distance; without clip
@@ -105,6 +109,14 @@ struct DrawItem {
   std::uint8_t person_id = 0;
   /// Whether the item draws into the shadow map.
   bool casts_shadow = true;
+  /// Shadow-caster proxy: when >= 0 the shadow pass draws this mesh instead of `mesh`, placed
+  /// the same way (T_world_mesh, or the same skinning matrices: a proxy of a skinned item must
+  /// be skinned on the same skeleton's joints, and a proxy of a rigid one rigid). The main pass
+  /// still draws `mesh`. Shadow passes cost about linearly in caster triangles on llvmpipe, so
+  /// a coarse copy of a detailed body (Avatar::shadow_mesh) saves most of that pass. It should
+  /// lie on or just inside `mesh`'s surface: a proxy poking outside shadows the lit side of the
+  /// body itself (acne). Only its positions (and skin) matter; colours, uvs and texture unused.
+  MeshId shadow_mesh = -1;
 };
 
 struct RenderedFrame {

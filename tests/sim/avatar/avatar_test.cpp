@@ -277,6 +277,54 @@ TEST(AvatarTest, BuildIsDeterministic) {
   EXPECT_EQ(a.mesh.positions, b.mesh.positions);
   EXPECT_EQ(a.mesh.indices, b.mesh.indices);
   EXPECT_EQ(cv::norm(a.mesh.texture, b.mesh.texture, cv::NORM_INF), 0.0);
+  EXPECT_EQ(a.shadow_mesh.positions, b.shadow_mesh.positions);
+  EXPECT_EQ(a.shadow_mesh.indices, b.shadow_mesh.indices);
+}
+
+// The shadow-caster proxy: a coarse, closed, skinned copy a little inside the body, weighted on
+// the same joints as the body nearby.
+TEST(AvatarTest, ShadowProxyIsACoarseCopyInsideTheBody) {
+  const Avatar& a = DefaultAvatar();
+  const Mesh& m = a.mesh;
+  const Mesh& p = a.shadow_mesh;
+  std::string err;
+  ASSERT_TRUE(p.IsValid(&err)) << err;
+  EXPECT_TRUE(IsClosedManifold(p, &err)) << err;
+  EXPECT_GE(p.NumTriangles(), 1500u);
+  EXPECT_LE(p.NumTriangles(), 4000u);
+  ASSERT_TRUE(p.IsSkinned());
+  EXPECT_TRUE(p.uvs.empty());
+  EXPECT_TRUE(p.texture.empty());
+  const double volume = SignedVolume(p), body = SignedVolume(m);
+  EXPECT_LT(volume, body);
+  EXPECT_GT(volume, 0.75 * body);  // ~4 mm inset over ~1.8 m^2, and flat facets
+  // Every proxy vertex is near the body's surface, and its dominant joint is that of the nearest
+  // body vertex (or a neighbour of it, across a joint's blend) almost everywhere.
+  int same = 0;
+  for (std::size_t v = 0; v < p.positions.size(); ++v) {
+    float best = 1e9f;
+    std::size_t nearest = 0;
+    for (std::size_t u = 0; u < m.positions.size(); ++u) {
+      const float d = (m.positions[u] - p.positions[v]).squaredNorm();
+      if (d < best) best = d, nearest = u;
+    }
+    EXPECT_LT(std::sqrt(best), 0.03f);
+    float sum = 0;
+    for (int k = 0; k < 4; ++k) sum += p.skin[v].weight[k];
+    EXPECT_NEAR(sum, 1.0f, 1e-5f);
+    if (p.skin[v].joint[0] == m.skin[nearest].joint[0]) ++same;
+  }
+  EXPECT_GT(same, static_cast<int>(p.positions.size() * 9 / 10));
+
+  AvatarMeshOptions none;
+  none.shadow_proxy_voxel_scale = 0.0;
+  Avatar b;
+  ASSERT_TRUE(BuildAvatar(*FindAvatarPreset("default"), none, &b, nullptr, &err)) << err;
+  EXPECT_TRUE(b.shadow_mesh.positions.empty());
+  EXPECT_EQ(b.mesh.positions, m.positions);
+  none.shadow_proxy_voxel_scale = 0.5;
+  EXPECT_FALSE(none.IsValid(&err));
+  EXPECT_NE(err.find("shadow_proxy_voxel_scale"), std::string::npos) << err;
 }
 
 TEST(AvatarTest, ShirtTextureHasContrast) {

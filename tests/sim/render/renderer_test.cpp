@@ -629,5 +629,64 @@ TEST(RendererTest, SkinnedMeshFollowsCpuSkinning) {
             2);
 }
 
+// DrawItem::shadow_mesh: the shadow pass draws the proxy, skinned by the item's matrices, and the
+// main pass still draws the mesh. The proxy is the same box moved 0.7 m sideways, so the floor
+// shadow moves with it while the box itself stays where it was.
+TEST(RendererTest, ShadowMeshCastsInsteadOfTheMesh) {
+  POSEBENCH_RENDERER_OR_SKIP(r, GlBackend::kAuto);
+  auto skinned_box = [](const Eigen::Vector3f& c) {
+    Mesh m = MakeBox(c, Eigen::Vector3f(0.2f, 0.05f, 0.2f), 4);
+    SkinInfluence s;
+    s.joint = {1, 0, 0, 0};
+    s.weight = {1, 0, 0, 0};
+    m.skin.assign(m.positions.size(), s);
+    return m;
+  };
+  DrawItem floor;
+  floor.mesh = r->Upload(MakeQuad(Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(0, 0, 3),
+                                  Eigen::Vector3f(3, 0, 0), 0));
+  floor.casts_shadow = false;
+  // Rest frame: the box at x = 0.3, its proxy at x = 1.0; joint 1 moves both by -0.3 m in x.
+  SkinningMatrices bones;
+  for (auto& b : bones) b = Eigen::Matrix4f::Identity();
+  bones[1] = (Eigen::Translation3f(-0.3f, 0, 0) * Eigen::Isometry3f::Identity()).matrix();
+  DrawItem box;
+  box.mesh = r->Upload(skinned_box(Eigen::Vector3f(0.3f, 0.8f, 0)));
+  box.skinning = &bones;
+  DrawItem with_proxy = box;
+  Mesh proxy = skinned_box(Eigen::Vector3f(1.0f, 0.8f, 0));
+  proxy.colors.assign(proxy.positions.size(), Eigen::Vector3f(1, 1, 1));
+  with_proxy.shadow_mesh = r->Upload(proxy);
+
+  Lighting light;
+  light.direction_to_light_world = Eigen::Vector3f(0, 1, 0);
+  const PinholeCamera cam = PinholeCamera::KinectV1().Scaled(320, 240);
+  const Eigen::Isometry3d T = LookAt(Eigen::Vector3d(0, 0.5, 2.5), Eigen::Vector3d(0, 0, 0));
+  const Eigen::Isometry3d Tcw = T.inverse();
+  RenderedFrame plain, proxied;
+  r->Render({floor, box}, light, cam, T, &plain);
+  r->Render({floor, with_proxy}, light, cam, T, &proxied);
+  auto pixel = [&](const Eigen::Vector3d& world) {
+    const Eigen::Vector2d px = *cam.Project(Tcw * world);
+    return cv::Point(static_cast<int>(px.x()), static_cast<int>(px.y()));
+  };
+  auto gray = [&](const RenderedFrame& f, const Eigen::Vector3d& world) {
+    const cv::Vec3b c = f.bgr.at<cv::Vec3b>(pixel(world));
+    EXPECT_EQ(f.part_id.at<std::uint8_t>(pixel(world)), 0);
+    return (c[0] + c[1] + c[2]) / 3.0;
+  };
+  const Eigen::Vector3d under_box(0, 0, 0.1), under_proxy(0.7, 0, 0.1);
+  // Without a proxy the box shadows the floor under itself, with it the floor under the proxy.
+  EXPECT_LT(gray(plain, under_box), 0.7 * gray(plain, under_proxy));
+  EXPECT_LT(gray(proxied, under_proxy), 0.7 * gray(proxied, under_box));
+  EXPECT_NEAR(gray(proxied, under_box), gray(plain, under_proxy), 2.0);
+  // The main pass draws the box, skinned, and never the proxy.
+  const Eigen::Vector3d box_front(0, 0.8, 0.2), proxy_front(0.7, 0.8, 0.2);
+  EXPECT_EQ(proxied.part_id.at<std::uint8_t>(pixel(box_front)), 4);
+  EXPECT_EQ(proxied.part_id.at<std::uint8_t>(pixel(proxy_front)), 0);
+  EXPECT_TRUE(SameBytes(plain.part_id, proxied.part_id));
+  EXPECT_TRUE(SameBytes(plain.depth_m, proxied.depth_m));
+}
+
 }  // namespace
 }  // namespace posebench::sim
