@@ -10,15 +10,6 @@ namespace posebench::sim {
 using common::Index;
 using common::Joint;
 
-const char* PostureName(Posture posture) {
-  switch (posture) {
-    case Posture::kStanding: return "standing";
-    case Posture::kSitting: return "sitting";
-    case Posture::kLying: return "lying";
-  }
-  return "unknown";
-}
-
 double HeadingRad(const Eigen::Vector3d& d) { return std::atan2(d.x(), d.z()); }
 
 double YawRelativeToCamera(double forward_yaw, const Eigen::Vector3d& position,

@@ -17,12 +17,13 @@
 #include <opencv2/core.hpp>
 
 #include "algorithms/common/camera.h"
+#include "algorithms/common/posture.h"
 #include "algorithms/common/skeleton.h"
 
 namespace posebench::sim {
 
-enum class Posture { kStanding, kSitting, kLying };
-const char* PostureName(Posture posture);
+using common::Posture;
+using common::PostureName;
 
 /// What a camera saw of one person.
 struct PersonView {

@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 
+#include "algorithms/common/posture.h"
 #include "bench/metrics/stats.h"
 
 namespace posebench::bench::metrics {
@@ -38,8 +39,8 @@ FloorPositionSummary FloorPositionError(
     const std::vector<std::optional<Eigen::Vector3d>>& estimated_world_m,
     const std::vector<Eigen::Vector3d>& truth_world_m);
 
-enum class Posture : std::uint8_t { kStanding, kSitting, kLying };
-inline constexpr int kNumPostures = 3;
+using common::kNumPostures;
+using common::Posture;
 
 struct PostureSummary {
   int frames_total = 0;
