@@ -37,7 +37,7 @@ commands:
                                     sequence folders (images, depth, labels, ground truth,
                                     calibration, movie, contact sheet)
   avatar PRESET --out FILE.glb      export a preset's rigged, textured avatar as glTF
-                                    (.glb or .gltf; Blender and three.js read it)
+                                    (glTF 2.0, .glb or .gltf)
   list presets|clips|props          the names a scenario file may use
   version                           posebench's version and the renderer it starts
   help [COMMAND]                    this text, or a command's options
