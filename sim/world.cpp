@@ -78,6 +78,11 @@ Eigen::Isometry3f FloorTransform(const Eigen::Vector3d& position, double yaw_deg
   return T;
 }
 
+// The scenario seed mixed with the frame index: every frame's sensor noise is its own stream.
+std::uint64_t FrameSeed(std::uint64_t scenario_seed, int frame) {
+  return scenario_seed ^ (0x9e3779b97f4a7c15ULL * static_cast<std::uint64_t>(frame + 1));
+}
+
 double DoorAngleDeg(const std::vector<std::pair<double, double>>& keys, double t) {
   if (keys.empty()) return 0.0;
   if (t <= keys.front().first) return keys.front().second;
@@ -363,13 +368,12 @@ void World::RenderFrame(int index, WorldFrame* out) {
     w.renderer->Render(w.items, light, spec.model, cf.T_world_camera, &cf.exact);
     cf.exact.bgr.copyTo(cf.bgr);
     Impl::Camera& sensor = w.cameras[ci];
-    common::Random rgb_rng(s.seed ^ (0x9e3779b97f4a7c15ULL * static_cast<std::uint64_t>(index + 1)),
-                           sensor.rgb_stream);
+    const std::uint64_t frame_seed = FrameSeed(s.seed, index);
+    common::Random rgb_rng(frame_seed, sensor.rgb_stream);
     ApplyRgbNoise(sensor.rgb_noise, &rgb_rng, &cf.bgr);
     if (spec.sensor.depth && std::holds_alternative<common::PinholeCamera>(spec.model)) {
       cf.exact.depth_m.copyTo(cf.depth_m);
-      common::Random depth_rng(s.seed ^ (0x9e3779b97f4a7c15ULL * static_cast<std::uint64_t>(index + 1)),
-                               sensor.depth_stream);
+      common::Random depth_rng(frame_seed, sensor.depth_stream);
       sensor.depth_noise.Apply(std::get<common::PinholeCamera>(spec.model), &depth_rng, &cf.depth_m);
     } else {
       cf.depth_m.release();

@@ -108,30 +108,23 @@ class GlName {
   Deleter del_ = nullptr;
 };
 
-GlName MakeBuffer(const GlApi& gl) {
+// One owner-making function for every kind of GL name: Gen and Delete are GlApi's members.
+template <auto Gen, auto Delete>
+GlName MakeName(const GlApi& gl) {
   GLuint id = 0;
-  gl.GenBuffers(1, &id);
-  return GlName(&gl, id, [](const GlApi& g, GLuint i) { g.DeleteBuffers(1, &i); });
+  (gl.*Gen)(1, &id);
+  return GlName(&gl, id, [](const GlApi& g, GLuint i) { (g.*Delete)(1, &i); });
 }
+GlName MakeBuffer(const GlApi& gl) { return MakeName<&GlApi::GenBuffers, &GlApi::DeleteBuffers>(gl); }
 GlName MakeVertexArray(const GlApi& gl) {
-  GLuint id = 0;
-  gl.GenVertexArrays(1, &id);
-  return GlName(&gl, id, [](const GlApi& g, GLuint i) { g.DeleteVertexArrays(1, &i); });
+  return MakeName<&GlApi::GenVertexArrays, &GlApi::DeleteVertexArrays>(gl);
 }
-GlName MakeTexture(const GlApi& gl) {
-  GLuint id = 0;
-  gl.GenTextures(1, &id);
-  return GlName(&gl, id, [](const GlApi& g, GLuint i) { g.DeleteTextures(1, &i); });
-}
+GlName MakeTexture(const GlApi& gl) { return MakeName<&GlApi::GenTextures, &GlApi::DeleteTextures>(gl); }
 GlName MakeFramebuffer(const GlApi& gl) {
-  GLuint id = 0;
-  gl.GenFramebuffers(1, &id);
-  return GlName(&gl, id, [](const GlApi& g, GLuint i) { g.DeleteFramebuffers(1, &i); });
+  return MakeName<&GlApi::GenFramebuffers, &GlApi::DeleteFramebuffers>(gl);
 }
 GlName MakeRenderbuffer(const GlApi& gl) {
-  GLuint id = 0;
-  gl.GenRenderbuffers(1, &id);
-  return GlName(&gl, id, [](const GlApi& g, GLuint i) { g.DeleteRenderbuffers(1, &i); });
+  return MakeName<&GlApi::GenRenderbuffers, &GlApi::DeleteRenderbuffers>(gl);
 }
 
 // Shader variants by the most non-zero skin weights a vertex has (see kSkinningGlsl).
