@@ -1,0 +1,77 @@
+// What an estimator says about one frame. Every field is optional: a method fills in what it
+// estimates (DESIGN.md, "Interfaces"). Units: metres, radians; frames as named.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "algorithms/common/posture.h"
+#include "algorithms/common/skeleton.h"
+
+namespace posebench::common {
+
+/// What an estimator can give. An estimator declares its outputs up front, so that the harness
+/// scores every frame (a frame where a declared output is missing counts against detection).
+enum class Output : std::uint32_t {
+  kTorsoYaw = 1u << 0,       ///< Estimate::torso_yaw_rad
+  kHeadYaw = 1u << 1,        ///< Estimate::head_yaw_rad
+  kJoints = 1u << 2,         ///< Estimate::joints_world_m
+  kJointAngles = 1u << 3,    ///< Estimate::dof_rad
+  kFloorPosition = 1u << 4,  ///< Estimate::floor_position_world_m
+  kPosture = 1u << 5,        ///< Estimate::posture
+  kBlobs = 1u << 6,          ///< Estimate::blobs
+};
+using Outputs = std::uint32_t;
+constexpr Outputs operator|(Output a, Output b) {
+  return static_cast<Outputs>(a) | static_cast<Outputs>(b);
+}
+constexpr Outputs operator|(Outputs a, Output b) { return a | static_cast<Outputs>(b); }
+constexpr bool Has(Outputs set, Output o) { return (set & static_cast<Outputs>(o)) != 0; }
+/// Stable lower-case names ("torso_yaw", "head_yaw", "joints", "joint_angles", "floor_position",
+/// "posture", "blobs"), used in results files and the external protocol.
+const char* OutputName(Output output);
+std::optional<Output> OutputFromName(const std::string& name);
+inline constexpr Output kAllOutputs[] = {Output::kTorsoYaw, Output::kHeadYaw,
+                                         Output::kJoints,   Output::kJointAngles,
+                                         Output::kFloorPosition, Output::kPosture,
+                                         Output::kBlobs};
+
+/// A tracked person (paper 002's blobs): an identity kept across frames and an image box.
+struct TrackedBlob {
+  int track_id = 0;      ///< the estimator's identity, stable while it tracks the person
+  int camera_index = 0;  ///< image the box is in
+  double x_px = 0, y_px = 0, width_px = 0, height_px = 0;  ///< top-left corner and size
+  bool is_person = true;  ///< the estimator's classification of the blob
+};
+
+struct Estimate {
+  /// False when the method found nothing or failed this frame; reason says why: a fixed phrase
+  /// ("no person found", "optimiser diverged"), optionally followed by this frame's details in
+  /// parentheses ("no person found (3 objects; ...)"). Results count failures by the phrase.
+  /// Fields may still be set on an invalid estimate; the harness ignores them.
+  bool valid = false;
+  std::string reason;
+
+  /// The camera that camera-relative fields refer to (index into Observation::cameras).
+  int camera_index = 0;
+  /// Torso yaw relative to that camera: 0 = facing it, + = the person turned to their own left
+  /// (counter-clockwise seen from above), wrapped to (-pi, pi]. Radians.
+  std::optional<double> torso_yaw_rad;
+  /// Head yaw relative to the same camera, same convention. Radians.
+  std::optional<double> head_yaw_rad;
+  /// The 17 H-anim joints in the world frame (+Y up, floor Y = 0), metres.
+  std::optional<std::array<Eigen::Vector3d, kNumJoints>> joints_world_m;
+  /// The 16 articulated DOF (skeleton.h's order, signs and zero pose), radians.
+  std::optional<std::array<double, kNumArticulatedDof>> dof_rad;
+  /// The person's position on the floor, world frame, metres (y is ignored by the metric).
+  std::optional<Eigen::Vector3d> floor_position_world_m;
+  std::optional<Posture> posture;
+  std::vector<TrackedBlob> blobs;
+};
+
+}  // namespace posebench::common

@@ -1,0 +1,53 @@
+#include "algorithms/common/estimator.h"
+
+namespace posebench::common {
+
+const char* OutputName(Output output) {
+  switch (output) {
+    case Output::kTorsoYaw: return "torso_yaw";
+    case Output::kHeadYaw: return "head_yaw";
+    case Output::kJoints: return "joints";
+    case Output::kJointAngles: return "joint_angles";
+    case Output::kFloorPosition: return "floor_position";
+    case Output::kPosture: return "posture";
+    case Output::kBlobs: return "blobs";
+  }
+  return "unknown";
+}
+
+std::optional<Output> OutputFromName(const std::string& name) {
+  for (Output o : kAllOutputs) {
+    if (name == OutputName(o)) return o;
+  }
+  return std::nullopt;
+}
+
+const char* InputName(Input input) {
+  switch (input) {
+    case Input::kRgb: return "rgb";
+    case Input::kDepth: return "depth";
+    case Input::kFisheye: return "fisheye";
+    case Input::kMultiView: return "multi_view";
+  }
+  return "unknown";
+}
+
+std::string MissingInputs(Inputs inputs, const Observation& observation) {
+  bool rgb = false, depth = false, fisheye = false;
+  for (const CameraObservation& c : observation.cameras) {
+    rgb = rgb || !c.bgr.empty();
+    depth = depth || c.HasDepth();
+    fisheye = fisheye || (c.IsFisheye() && !c.bgr.empty());
+  }
+  std::string missing;
+  auto need = [&](Input i, bool have, const char* what) {
+    if (Has(inputs, i) && !have) missing += (missing.empty() ? "" : ", ") + std::string(what);
+  };
+  need(Input::kRgb, rgb, "a colour image");
+  need(Input::kDepth, depth, "a depth image");
+  need(Input::kFisheye, fisheye, "a fish-eye camera");
+  need(Input::kMultiView, observation.cameras.size() >= 2, "two or more cameras");
+  return missing.empty() ? "" : "needs " + missing;
+}
+
+}  // namespace posebench::common
