@@ -390,4 +390,19 @@ void World::RenderFrame(int index, WorldFrame* out) {
   }
 }
 
+void ObservationOf(const WorldFrame& frame, common::Observation* out) {
+  out->frame_index = frame.index;
+  out->time_s = frame.time_s;
+  out->cameras.resize(frame.cameras.size());
+  for (std::size_t i = 0; i < frame.cameras.size(); ++i) {
+    const CameraFrame& c = frame.cameras[i];
+    common::CameraObservation& o = out->cameras[i];
+    o.name = c.name;
+    o.model = c.model;
+    o.T_world_camera = c.T_world_camera;
+    o.bgr = c.bgr;
+    o.depth_m = c.depth_m;
+  }
+}
+
 }  // namespace posebench::sim

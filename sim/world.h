@@ -13,6 +13,7 @@
 #include <opencv2/core.hpp>
 
 #include "algorithms/common/camera.h"
+#include "algorithms/common/observation.h"
 #include "sim/ground_truth.h"
 #include "sim/render/renderer.h"
 #include "sim/scenario/scenario.h"
@@ -42,6 +43,11 @@ struct WorldFrame {
   std::vector<CameraFrame> cameras;   ///< in scenario order
   std::vector<PersonTruth> people;    ///< in scenario order; person_id = index + 1
 };
+
+/// What an estimator may see of a frame: each camera's noisy colour and depth with its
+/// calibration and the timestamp; no exact render, labels or people. The images share the
+/// frame's buffers (valid while the frame is); `out` is reused across frames.
+void ObservationOf(const WorldFrame& frame, common::Observation* out);
 
 class World {
  public:

@@ -11,152 +11,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include "algorithms/common/rotation.h"
+#include "sim/scenario/yaml_checked.h"
 
 namespace posebench::sim {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct ParseError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-std::string Where(const std::string& file, const YAML::Node& n) {
-  const YAML::Mark m = n.Mark();
-  if (m.line < 0) return file;
-  return file + ":" + std::to_string(m.line + 1);
-}
-
-// A mapping whose keys are checked: every key read is marked, and Finish() rejects the rest.
-class Map {
- public:
-  Map(const YAML::Node& node, const std::string& file, std::string context)
-      : node_(node), file_(file), context_(std::move(context)) {
-    if (!node.IsMap()) {
-      throw ParseError(Where(file, node) + ": " + context_ + " must be a mapping of keys");
-    }
-  }
-
-  int Line() const { return node_.Mark().line + 1; }
-  const std::string& File() const { return file_; }
-
-  bool Has(const char* key) {
-    allowed_.insert(key);
-    return static_cast<bool>(node_[key]);
-  }
-
-  YAML::Node Node(const char* key) {
-    allowed_.insert(key);
-    return node_[key];
-  }
-
-  std::string Error(const YAML::Node& n, const std::string& key, const std::string& what) const {
-    return Where(file_, n) + ": " + context_ + "." + key + ": " + what;
-  }
-
-  double Number(const char* key, double fallback, double lo, double hi) {
-    YAML::Node n = Node(key);
-    if (!n) return fallback;
-    return AsNumber(n, key, lo, hi);
-  }
-
-  double AsNumber(const YAML::Node& n, const std::string& key, double lo, double hi) const {
-    double v;
-    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v)) {
-      throw ParseError(Error(n, key, "expected a number, got '" + Dump(n) + "'"));
-    }
-    if (v < lo || v > hi) {
-      std::ostringstream s;
-      s << "expected a value in [" << lo << ", " << hi << "], got " << v;
-      throw ParseError(Error(n, key, s.str()));
-    }
-    return v;
-  }
-
-  int Integer(const char* key, int fallback, int lo, int hi) {
-    YAML::Node n = Node(key);
-    if (!n) return fallback;
-    long long v;
-    if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v)) {
-      throw ParseError(Error(n, key, "expected an integer, got '" + Dump(n) + "'"));
-    }
-    if (v < lo || v > hi) {
-      throw ParseError(Error(n, key, "expected an integer in [" + std::to_string(lo) + ", " +
-                                         std::to_string(hi) + "], got " + std::to_string(v)));
-    }
-    return static_cast<int>(v);
-  }
-
-  bool Bool(const char* key, bool fallback) {
-    YAML::Node n = Node(key);
-    if (!n) return fallback;
-    bool v;
-    if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) {
-      throw ParseError(Error(n, key, "expected true or false, got '" + Dump(n) + "'"));
-    }
-    return v;
-  }
-
-  std::string String(const char* key, const std::string& fallback) {
-    YAML::Node n = Node(key);
-    if (!n) return fallback;
-    if (!n.IsScalar()) throw ParseError(Error(n, key, "expected a string"));
-    return n.Scalar();
-  }
-
-  std::string Choice(const char* key, const std::string& fallback,
-                     const std::vector<std::string>& choices) {
-    const std::string v = String(key, fallback);
-    for (const auto& c : choices) {
-      if (v == c) return v;
-    }
-    std::string list;
-    for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
-    throw ParseError(Error(Node(key), key, "expected one of " + list + ", got '" + v + "'"));
-  }
-
-  Eigen::VectorXd Vector(const char* key, const Eigen::VectorXd& fallback, int size, double lo,
-                         double hi) {
-    YAML::Node n = Node(key);
-    if (!n) return fallback;
-    return AsVector(n, key, size, lo, hi);
-  }
-
-  Eigen::VectorXd AsVector(const YAML::Node& n, const std::string& key, int size, double lo,
-                           double hi) const {
-    if (!n.IsSequence() || static_cast<int>(n.size()) != size) {
-      throw ParseError(Error(n, key, "expected a list of " + std::to_string(size) + " numbers"));
-    }
-    Eigen::VectorXd v(size);
-    for (int i = 0; i < size; ++i) v[i] = AsNumber(n[i], key + "[" + std::to_string(i) + "]", lo, hi);
-    return v;
-  }
-
-  void Finish() const {
-    for (const auto& kv : node_) {
-      const std::string key = kv.first.Scalar();
-      if (!allowed_.count(key)) {
-        std::string list;
-        for (const auto& a : allowed_) list += (list.empty() ? "" : ", ") + a;
-        throw ParseError(Where(file_, kv.first) + ": " + context_ + ": unknown key '" + key +
-                         "' (expected one of: " + list + ")");
-      }
-    }
-  }
-
-  static std::string Dump(const YAML::Node& n) {
-    if (n.IsScalar()) return n.Scalar();
-    YAML::Emitter e;
-    e << YAML::Flow << n;
-    return e.c_str();
-  }
-
- private:
-  YAML::Node node_;
-  std::string file_;
-  std::string context_;
-  std::set<std::string> allowed_;
-};
 
 std::string ResolveDataFile(const std::string& name, const std::string& scenario_path,
                             const std::string& where) {
@@ -175,7 +35,7 @@ std::string ResolveDataFile(const std::string& name, const std::string& scenario
 
 MotionSpec ParseMotion(const YAML::Node& node, const std::string& file, const std::string& ctx,
                        const std::string& scenario_path) {
-  Map m(node, file, ctx);
+  CheckedMap m(node, file, ctx);
   MotionSpec s;
   s.line = m.Line();
   const bool has_clip = m.Has("clip");
@@ -212,16 +72,16 @@ MotionSpec ParseMotion(const YAML::Node& node, const std::string& file, const st
   return s;
 }
 
-void ParseBody(Map& person, PersonSpec* p) {
+void ParseBody(CheckedMap& person, PersonSpec* p) {
   YAML::Node b = person.Node("body");
   if (!b) return;
-  Map m(b, person.File(), "people[].body");
+  CheckedMap m(b, person.File(), "people[].body");
   p->body_overridden = true;
   p->body.height_m = m.Number("height_m", p->body.height_m, 0.5, 2.5);
   p->body.global_scale = m.Number("global_scale", p->body.global_scale, 0.5, 1.5);
   p->body.width_factor = m.Number("width_factor", p->body.width_factor, 0.5, 2.0);
   if (YAML::Node seg = m.Node("segments_m")) {
-    Map sm(seg, person.File(), "people[].body.segments_m");
+    CheckedMap sm(seg, person.File(), "people[].body.segments_m");
     for (const auto& key : common::SegmentLengths::Keys()) {
       if (sm.Has(key.c_str())) p->body.overrides_m[key] = sm.Number(key.c_str(), 0.0, 0.01, 1.5);
     }
@@ -231,7 +91,7 @@ void ParseBody(Map& person, PersonSpec* p) {
 }
 
 CameraSpec ParseCamera(const YAML::Node& node, const std::string& file, const std::string& ctx) {
-  Map m(node, file, ctx);
+  CheckedMap m(node, file, ctx);
   CameraSpec c;
   c.line = m.Line();
   c.name = m.String("name", "camera");
@@ -299,7 +159,7 @@ CameraSpec ParseCamera(const YAML::Node& node, const std::string& file, const st
     }
   }
   if (YAML::Node s = m.Node("sensor")) {
-    Map sm(s, file, ctx + ".sensor");
+    CheckedMap sm(s, file, ctx + ".sensor");
     c.sensor.depth = sm.Bool("depth", c.sensor.depth);
     c.sensor.depth_noise = sm.Bool("depth_noise", c.sensor.depth_noise);
     c.sensor.rgb_noise = sm.Bool("rgb_noise", c.sensor.rgb_noise);
@@ -312,7 +172,7 @@ CameraSpec ParseCamera(const YAML::Node& node, const std::string& file, const st
 }
 
 void ParseRoot(const YAML::Node& root, const std::string& path, Scenario* s) {
-  Map m(root, path, "scenario");
+  CheckedMap m(root, path, "scenario");
   s->source_path = path;
   s->name = m.String("name", fs::path(path).stem().string());
   s->description = m.String("description", "");
@@ -321,7 +181,7 @@ void ParseRoot(const YAML::Node& root, const std::string& path, Scenario* s) {
   s->seed = static_cast<std::uint64_t>(m.Integer("seed", 1, 0, 2147483647));
 
   if (YAML::Node r = m.Node("room")) {
-    Map rm(r, path, "room");
+    CheckedMap rm(r, path, "room");
     s->room.floor = rm.Bool("floor", s->room.floor);
     s->room.walls = rm.Bool("walls", s->room.walls);
     s->room.ceiling = rm.Bool("ceiling", s->room.ceiling);
@@ -330,7 +190,7 @@ void ParseRoot(const YAML::Node& root, const std::string& path, Scenario* s) {
     rm.Finish();
   }
   if (YAML::Node l = m.Node("light")) {
-    Map lm(l, path, "light");
+    CheckedMap lm(l, path, "light");
     s->light.ambient_rgb = lm.Vector("ambient_rgb", s->light.ambient_rgb, 3, 0.0, 4.0);
     s->light.directional_rgb = lm.Vector("directional_rgb", s->light.directional_rgb, 3, 0.0, 4.0);
     s->light.direction_to_light = lm.Vector("direction_to_light", s->light.direction_to_light, 3, -1e3, 1e3);
@@ -341,7 +201,7 @@ void ParseRoot(const YAML::Node& root, const std::string& path, Scenario* s) {
     if (YAML::Node ch = lm.Node("changes")) {
       if (!ch.IsSequence()) throw ParseError(lm.Error(ch, "changes", "expected a list"));
       for (std::size_t i = 0; i < ch.size(); ++i) {
-        Map cm(ch[i], path, "light.changes[" + std::to_string(i) + "]");
+        CheckedMap cm(ch[i], path, "light.changes[" + std::to_string(i) + "]");
         LightChange c;
         c.time_s = cm.Number("time_s", 0.0, 0.0, 1e6);
         c.ramp_s = cm.Number("ramp_s", 0.0, 0.0, 1e6);
@@ -358,7 +218,7 @@ void ParseRoot(const YAML::Node& root, const std::string& path, Scenario* s) {
     if (ps.size() > 8) throw ParseError(m.Error(ps, "people", "at most 8 people"));
     for (std::size_t i = 0; i < ps.size(); ++i) {
       const std::string ctx = "people[" + std::to_string(i) + "]";
-      Map pm(ps[i], path, ctx);
+      CheckedMap pm(ps[i], path, ctx);
       PersonSpec p;
       p.line = pm.Line();
       p.preset = pm.String("preset", "default");
@@ -368,7 +228,7 @@ void ParseRoot(const YAML::Node& root, const std::string& path, Scenario* s) {
                                       Where(path, pm.Node("mesh_file")) + ": " + ctx + ".mesh_file");
       }
       if (YAML::Node st = pm.Node("start")) {
-        Map sm(st, path, ctx + ".start");
+        CheckedMap sm(st, path, ctx + ".start");
         p.start_x_m = sm.Number("x_m", 0.0, -50, 50);
         p.start_z_m = sm.Number("z_m", 0.0, -50, 50);
         p.start_yaw_deg = sm.Number("yaw_deg", 0.0, -360, 360);
@@ -388,7 +248,7 @@ void ParseRoot(const YAML::Node& root, const std::string& path, Scenario* s) {
     if (!pr.IsSequence()) throw ParseError(m.Error(pr, "props", "expected a list of props"));
     for (std::size_t i = 0; i < pr.size(); ++i) {
       const std::string ctx = "props[" + std::to_string(i) + "]";
-      Map pm(pr[i], path, ctx);
+      CheckedMap pm(pr[i], path, ctx);
       PropSpec p;
       p.line = pm.Line();
       if (!pm.Has("kind")) throw ParseError(Where(path, pr[i]) + ": " + ctx + ": missing key 'kind'");
@@ -513,11 +373,13 @@ bool LoadSuite(const std::string& path, Suite* out, std::string* error) {
   if (!ReadFile(path, &text, error)) return false;
   try {
     const YAML::Node root = YAML::Load(text);
-    Map m(root, path, "suite");
+    CheckedMap m(root, path, "suite");
     Suite s;
     s.source_path = path;
     s.name = m.String("suite", fs::path(path).stem().string());
     m.String("description", "");
+    // The harness's keys (bench/suite_config.h reads and checks them).
+    for (const char* key : {"estimators", "options", "check"}) m.Node(key);
     YAML::Node list = m.Node("scenarios");
     if (!list || !list.IsSequence() || list.size() == 0) {
       throw ParseError(Where(path, root) + ": suite: expected 'scenarios:' with a list of files");
