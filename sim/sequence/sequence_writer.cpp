@@ -1,5 +1,7 @@
 #include "sim/sequence/sequence_writer.h"
 
+#include "sim/sequence/staged_folder.h"
+
 #include <unistd.h>
 
 #include <cmath>
@@ -10,6 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "algorithms/common/rotation.h"
 #include "sim/sequence/ground_truth_json.h"
 
 namespace posebench::sim {
@@ -90,6 +93,41 @@ bool WriteCalibration(const fs::path& path, const CameraFrame& c, std::string* e
 
 }  // namespace
 
+void HashCameraObservation(const cv::Mat& bgr, const cv::Mat& depth_m, Sha256* sha) {
+  HashMat(bgr, sha);
+  HashMat(depth_m, sha);
+}
+
+void HashFrameObservation(const WorldFrame& frame, Sha256* sha) {
+  for (const CameraFrame& c : frame.cameras) HashCameraObservation(c.bgr, c.depth_m, sha);
+}
+
+std::string CameraPosesLine(const WorldFrame& frame) {
+  // Full precision, unlike the ground truth's 1e-6: an estimator reading the sequence back must
+  // see bit for bit the extrinsics and timestamps it would see live. nlohmann writes the
+  // shortest text that reads back to the same double, the same on every machine.
+  nlohmann::ordered_json cams = nlohmann::ordered_json::array();
+  for (const CameraFrame& c : frame.cameras) {
+    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+    for (int r = 0; r < 4; ++r) {
+      nlohmann::ordered_json row = nlohmann::ordered_json::array();
+      for (int col = 0; col < 4; ++col) row.push_back(c.T_world_camera.matrix()(r, col) + 0.0);  // no "-0"
+      rows.push_back(row);
+    }
+    nlohmann::ordered_json cam;
+    cam["name"] = c.name;
+    cam["T_world_camera"] = rows;
+    cam["tilt_deg"] = common::RadToDeg(c.tilt_rad) + 0.0;  // estimators see T_world_camera only
+    cams.push_back(cam);
+  }
+  // Keys in the documented order (frame first), which an ordinary json object would sort.
+  nlohmann::ordered_json line;
+  line["frame"] = frame.index;
+  line["time_s"] = frame.time_s;
+  line["cameras"] = cams;
+  return line.dump();
+}
+
 bool SequenceWriterOptions::IsValid(std::string* error) const {
   if (movie_size.width < 16 || movie_size.height < 16) {
     *error = "movie_size must be at least 16x16";
@@ -107,12 +145,10 @@ bool SequenceWriterOptions::IsValid(std::string* error) const {
 }
 
 SequenceWriter::~SequenceWriter() {
-  if (!finished_ && !tmp_dir_.empty()) {
-    movie_.release();
-    gt_.reset();
-    std::error_code ec;
-    fs::remove_all(tmp_dir_, ec);
-  }
+  // Close the files before folder_ (destroyed after this body) removes an unfinished folder.
+  movie_.release();
+  gt_.reset();
+  cameras_.reset();
 }
 
 std::unique_ptr<SequenceWriter> SequenceWriter::Open(const std::string& dir,
@@ -120,24 +156,13 @@ std::unique_ptr<SequenceWriter> SequenceWriter::Open(const std::string& dir,
                                                      const SequenceWriterOptions& options,
                                                      std::string* error) {
   if (!options.IsValid(error)) return nullptr;
-  if (fs::exists(dir) && !options.overwrite) {
-    *error = dir + ": already exists (pass --overwrite to replace it)";
-    return nullptr;
-  }
   std::unique_ptr<SequenceWriter> w(new SequenceWriter());
-  w->dir_ = fs::path(dir).lexically_normal().string();
-  if (!w->dir_.empty() && w->dir_.back() == '/') w->dir_.pop_back();
-  w->tmp_dir_ = w->dir_ + ".tmp-" + std::to_string(::getpid());
+  w->folder_ = StagedFolder::Open(dir, options.overwrite, error);
+  if (!w->folder_) return nullptr;
+  w->tmp_dir_ = w->folder_->staging_path();
   w->scenario_ = scenario;
   w->options_ = options;
   std::error_code ec;
-  fs::remove_all(w->tmp_dir_, ec);
-  fs::create_directories(w->tmp_dir_, ec);
-  if (ec) {
-    *error = w->tmp_dir_ + ": cannot create folder: " + ec.message();
-    w->tmp_dir_.clear();
-    return nullptr;
-  }
   for (const auto& c : scenario.cameras) {
     for (const char* sub : {"color", "depth_mm", "depth_m", "truth_depth_m", "part_id", "person_id"}) {
       const bool truth = std::string(sub) == "truth_depth_m" || std::string(sub) == "part_id" ||
@@ -148,6 +173,8 @@ std::unique_ptr<SequenceWriter> SequenceWriter::Open(const std::string& dir,
       fs::create_directories(fs::path(w->tmp_dir_) / c.name / sub, ec);
     }
   }
+  w->cameras_path_ = (fs::path(w->tmp_dir_) / "cameras.jsonl").string();
+  w->cameras_ = std::make_unique<std::ofstream>(w->cameras_path_, std::ios::binary);
   if (options.ground_truth) {
     w->gt_path_ = (fs::path(w->tmp_dir_) / "ground_truth.jsonl").string();
     w->gt_ = std::make_unique<std::ofstream>(w->gt_path_, std::ios::binary);
@@ -186,6 +213,8 @@ bool SequenceWriter::Write(const WorldFrame& frame, std::string* error) {
   const fs::path root(tmp_dir_);
   for (const CameraFrame& c : frame.cameras) {
     const fs::path cam = root / c.name;
+    // The sequence hash of an export is its observation hash: colour then depth, per camera.
+    HashCameraObservation(c.bgr, c.depth_m, &observation_sha_);
     HashMat(c.bgr, &sha_);
     if (!WritePng(cam / "color" / FrameName(frame.index, "png"), c.bgr, options_.png_compression, error)) return false;
     if (!c.depth_m.empty()) {
@@ -206,6 +235,11 @@ bool SequenceWriter::Write(const WorldFrame& frame, std::string* error) {
       if (!WritePng(cam / "person_id" / FrameName(frame.index, "png"), c.exact.person_id, options_.png_compression, error)) return false;
     }
     if (frames_written_ == 0 && !WriteCalibration(cam / "calibration.yaml", c, error)) return false;
+  }
+  *cameras_ << CameraPosesLine(frame) << "\n";
+  if (!*cameras_) {
+    *error = cameras_path_ + ": write failed";
+    return false;
   }
   if (options_.ground_truth) {
     const std::string line = FrameTruthToJson(frame).dump() + "\n";
@@ -254,11 +288,18 @@ bool SequenceWriter::Write(const WorldFrame& frame, std::string* error) {
 
 bool SequenceWriter::Finish(std::string* error) {
   movie_.release();
-  if (gt_) {
-    gt_->close();
-    gt_.reset();
-  }
+  // Closing flushes: a full disk shows here, not at the last Write.
+  const auto close = [error](std::unique_ptr<std::ofstream>* stream, const std::string& path) {
+    if (!*stream) return true;
+    (*stream)->close();
+    const bool ok = !(*stream)->fail();
+    stream->reset();
+    if (!ok) *error = path + ": write failed";
+    return ok;
+  };
+  if (!close(&gt_, gt_path_) || !close(&cameras_, cameras_path_)) return false;
   hash_ = sha_.HexDigest();
+  observation_hash_ = observation_sha_.HexDigest();
   const fs::path root(tmp_dir_);
   if (!thumbnails_.empty()) {
     const int cols = std::min<int>(4, static_cast<int>(thumbnails_.size()));
@@ -288,14 +329,16 @@ bool SequenceWriter::Finish(std::string* error) {
       {"frames", frames_written_},
       {"fps", scenario_.fps},
       {"seed", scenario_.seed},
-      {"people", scenario_.people.size()},
       {"cameras", cams},
       {"ground_truth", options_.ground_truth},
       {"depth_png_unit", "millimetre"},
       {"depth_raw", "float32 little-endian metres, row-major, z along the optical axis, 0 = none"},
       {"renderer", options_.renderer_description},
       {"sequence_hash_sha256", hash_},
+      {"observation_hash_sha256", observation_hash_},
   };
+  // How many people there are is the truth a detector is scored on: not in an export.
+  if (options_.ground_truth) manifest["people"] = scenario_.people.size();
   {
     std::ofstream out(root / "manifest.json", std::ios::binary);
     out << manifest.dump(2) << "\n";
@@ -304,25 +347,7 @@ bool SequenceWriter::Finish(std::string* error) {
       return false;
     }
   }
-  std::error_code ec;
-  if (!fs::path(dir_).parent_path().empty()) fs::create_directories(fs::path(dir_).parent_path(), ec);
-  // Replace an existing folder by two renames, so that DIR always holds a whole sequence.
-  const std::string old_dir = dir_ + ".old-" + std::to_string(::getpid());
-  const bool replacing = fs::exists(dir_);
-  if (replacing) {
-    fs::rename(dir_, old_dir, ec);
-    if (ec) {
-      *error = dir_ + ": cannot move the existing folder aside: " + ec.message();
-      return false;
-    }
-  }
-  fs::rename(tmp_dir_, dir_, ec);
-  if (ec) {
-    *error = "cannot move " + tmp_dir_ + " to " + dir_ + ": " + ec.message();
-    if (replacing) fs::rename(old_dir, dir_, ec);
-    return false;
-  }
-  if (replacing) fs::remove_all(old_dir, ec);
+  if (!folder_->Commit(error)) return false;
   finished_ = true;
   return true;
 }

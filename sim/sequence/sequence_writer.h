@@ -1,6 +1,12 @@
 // Writes a rendered sequence to a folder other tools can read:
 //
-//   DIR/manifest.json            schema, scenario, frames, fps, cameras, renderer, sequence hash
+//   DIR/manifest.json            schema, scenario, frames, fps, cameras, renderer, sequence and
+//                                observation hashes
+//   DIR/cameras.jsonl            one JSON object per frame, always written (extrinsics are an
+//                                observation: a robot knows them from calibration and encoders):
+//                                {"frame":i,"time_s":t,"cameras":[{"name":..,"T_world_camera":
+//                                4x4 rows,"tilt_deg":..}]}, cameras in scenario order, numbers
+//                                at full precision (the live values bit for bit)
 //   DIR/ground_truth.jsonl       one JSON object per frame (sim/sequence/ground_truth_json.h)
 //   DIR/<camera>/calibration.yaml  OpenCV FileStorage: camera_matrix, distortion_coefficients,
 //                                image_width, image_height, camera_model
@@ -10,6 +16,7 @@
 //   DIR/<camera>/truth_depth_m/NNNNNN.f32  exact depth (ground truth)
 //   DIR/<camera>/part_id/NNNNNN.png, person_id/NNNNNN.png   8-bit labels (ground truth)
 //   DIR/movie.avi                Poser-style movie of the first camera, true skeleton drawn
+//                                (only with ground truth)
 //   DIR/contact_sheet.png        thumbnails of evenly spaced frames
 //
 // The folder appears whole or not at all: everything is written to a temporary sibling and
@@ -17,7 +24,10 @@
 //
 // The sequence hash is SHA-256 over, per frame and camera in order, the raw bytes of colour,
 // depth, exact depth and label images, then the frame's ground-truth line; it does not depend
-// on the PNG encoder.
+// on the PNG encoder. The observation hash covers only what an estimator sees: per frame and
+// camera in order, HashCameraObservation. Without ground truth (posebench export) the two are
+// equal; the manifest records both, so that estimates made on an export can be matched with a
+// live render of the same scenario.
 #pragma once
 
 #include <fstream>
@@ -28,6 +38,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "sim/sequence/sha256.h"
+#include "sim/sequence/staged_folder.h"
 #include "sim/world.h"
 
 namespace posebench::sim {
@@ -55,24 +66,36 @@ class SequenceWriter {
   bool Write(const WorldFrame& frame, std::string* error);
   /// Writes the manifest, closes the movie and moves the folder into place.
   bool Finish(std::string* error);
-  /// The hash so far (final after Finish).
+  /// The hashes (final after Finish; empty before).
   const std::string& sequence_hash() const { return hash_; }
+  const std::string& observation_hash() const { return observation_hash_; }
 
  private:
   SequenceWriter() = default;
-  std::string dir_, tmp_dir_;
+  std::unique_ptr<StagedFolder> folder_;
+  std::string tmp_dir_;  ///< folder_->staging_path()
   Scenario scenario_;
   SequenceWriterOptions options_;
   Sha256 sha_;
-  std::string hash_;
+  Sha256 observation_sha_;
+  std::string hash_, observation_hash_;
   int frames_written_ = 0;
   bool finished_ = false;
   cv::VideoWriter movie_;
   std::vector<cv::Mat> thumbnails_;
   std::vector<int> thumbnail_frames_;
-  std::string gt_path_;
-  std::unique_ptr<std::ofstream> gt_;
+  std::string gt_path_, cameras_path_;
+  std::unique_ptr<std::ofstream> gt_, cameras_;
 };
+
+/// Adds what one camera gave an estimator to a hash: the raw bytes of the colour image
+/// (CV_8UC3, row-major), then of the depth image (CV_32F metres) when it is not empty.
+void HashCameraObservation(const cv::Mat& bgr, const cv::Mat& depth_m, Sha256* sha);
+/// HashCameraObservation for each camera of the frame, in order.
+void HashFrameObservation(const WorldFrame& frame, Sha256* sha);
+/// The frame's line of cameras.jsonl (without the newline): time and every camera's pose,
+/// at full precision so that a sequence read back gives the live values bit for bit.
+std::string CameraPosesLine(const WorldFrame& frame);
 
 /// Draws a person's true 2D skeleton (bones between visible-or-not joints, joints coloured by
 /// visibility) onto an image; scale maps camera pixels to image pixels.
