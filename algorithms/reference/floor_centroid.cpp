@@ -1,0 +1,72 @@
+#include "algorithms/reference/floor_centroid.h"
+
+#include <algorithm>
+
+namespace posebench::reference {
+
+bool FloorCentroidEstimator::Options::IsValid(std::string* error) const {
+  std::string e;
+  if (!segmenter.IsValid(&e)) {
+    if (error) *error = "segmenter." + e;
+    return false;
+  }
+  if (!(lying_max_height_m > 0.0) || !(sitting_max_height_m > lying_max_height_m)) {
+    if (error) *error = "need 0 < lying_max_height_m < sitting_max_height_m";
+    return false;
+  }
+  return true;
+}
+
+std::vector<common::OptionField> FloorCentroidEstimator::Options::Fields() {
+  std::vector<common::OptionField> fields = {
+      {"lying_max_height_m", "m", "a top lower than this above the floor is lying",
+       &lying_max_height_m},
+      {"sitting_max_height_m", "m", "a top lower than this (and not lying) is sitting",
+       &sitting_max_height_m},
+  };
+  for (common::OptionField& f : segmenter.Fields()) {
+    f.name = "segmenter." + f.name;
+    fields.push_back(std::move(f));
+  }
+  return fields;
+}
+
+FloorCentroidEstimator::FloorCentroidEstimator(const Options& options)
+    : options_(options), segmenter_(options.segmenter) {}
+
+common::Inputs FloorCentroidEstimator::Needs() const {
+  return static_cast<common::Inputs>(common::Input::kDepth);
+}
+
+common::Outputs FloorCentroidEstimator::Gives() const {
+  return common::Output::kFloorPosition | common::Output::kPosture;
+}
+
+std::vector<std::pair<std::string, std::string>> FloorCentroidEstimator::OptionValues() const {
+  return common::OptionValuesOf(options_);
+}
+
+void FloorCentroidEstimator::Reset() { segmenter_.Reset(); }
+
+common::Estimate FloorCentroidEstimator::Process(const common::Observation& observation) {
+  common::Estimate estimate;
+  const PersonPoints& person = segmenter_.Find(observation);
+  estimate.camera_index = std::max(0, person.camera_index);
+  if (!person.found) {
+    estimate.reason = person.reason;
+    return estimate;
+  }
+  estimate.floor_position_world_m =
+      Eigen::Vector3d(person.centroid_world_m.x(), 0.0, person.centroid_world_m.z());
+  if (person.top_height_m < options_.lying_max_height_m) {
+    estimate.posture = common::Posture::kLying;
+  } else if (person.top_height_m < options_.sitting_max_height_m) {
+    estimate.posture = common::Posture::kSitting;
+  } else {
+    estimate.posture = common::Posture::kStanding;
+  }
+  estimate.valid = true;
+  return estimate;
+}
+
+}  // namespace posebench::reference

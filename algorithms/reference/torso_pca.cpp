@@ -1,0 +1,105 @@
+#include "algorithms/reference/torso_pca.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+
+#include "algorithms/common/rotation.h"
+
+namespace posebench::reference {
+
+bool TorsoPcaEstimator::Options::IsValid(std::string* error) const {
+  std::string e;
+  if (!segmenter.IsValid(&e)) {
+    if (error) *error = "segmenter." + e;
+    return false;
+  }
+  if (!(band_low >= 0.0) || !(band_high > band_low) || !(band_high <= 1.0)) {
+    if (error) *error = "need 0 <= band_low < band_high <= 1";
+    return false;
+  }
+  if (min_torso_points < 3) {
+    if (error) *error = "min_torso_points must be >= 3";
+    return false;
+  }
+  return true;
+}
+
+std::vector<common::OptionField> TorsoPcaEstimator::Options::Fields() {
+  std::vector<common::OptionField> fields = {
+      {"band_low", "fraction of top height", "lower edge of the torso band", &band_low},
+      {"band_high", "fraction of top height", "upper edge of the torso band", &band_high},
+      {"min_torso_points", "", "fewest torso-band points for an estimate", &min_torso_points},
+  };
+  for (common::OptionField& f : segmenter.Fields()) {
+    f.name = "segmenter." + f.name;
+    fields.push_back(std::move(f));
+  }
+  return fields;
+}
+
+TorsoPcaEstimator::TorsoPcaEstimator(const Options& options)
+    : options_(options), segmenter_(options.segmenter) {}
+
+common::Inputs TorsoPcaEstimator::Needs() const {
+  return static_cast<common::Inputs>(common::Input::kDepth);
+}
+
+common::Outputs TorsoPcaEstimator::Gives() const {
+  return static_cast<common::Outputs>(common::Output::kTorsoYaw);
+}
+
+std::vector<std::pair<std::string, std::string>> TorsoPcaEstimator::OptionValues() const {
+  return common::OptionValuesOf(options_);
+}
+
+void TorsoPcaEstimator::Reset() { segmenter_.Reset(); }
+
+common::Estimate TorsoPcaEstimator::Process(const common::Observation& observation) {
+  common::Estimate estimate;
+  const PersonPoints& person = segmenter_.Find(observation);
+  estimate.camera_index = std::max(0, person.camera_index);
+  if (!person.found) {
+    estimate.reason = person.reason;
+    return estimate;
+  }
+
+  // Floor-plane (x, z) moments of the torso band, its largest connected part: a chair's back
+  // behind a person who leans forward to sit down shares the band, not the torso.
+  const std::vector<Eigen::Vector3f>& band = segmenter_.BandCluster(
+      options_.band_low * person.top_height_m, options_.band_high * person.top_height_m);
+  int n = 0;
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d second = Eigen::Matrix2d::Zero();
+  for (const Eigen::Vector3f& p : band) {
+    const Eigen::Vector2d xz(p.x(), p.z());
+    ++n;
+    sum += xz;
+    second += xz * xz.transpose();
+  }
+  if (n < options_.min_torso_points) {
+    estimate.reason = "too few torso points (" + std::to_string(n) + " < " +
+                      std::to_string(options_.min_torso_points) + ")";
+    return estimate;
+  }
+  const Eigen::Vector2d mean = sum / n;
+  const Eigen::Matrix2d cov = second / n - mean * mean.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
+  // The shoulders' line is the major axis; the facing direction is perpendicular to it, on the
+  // camera's side (depth sees the front or the back, and cannot tell which).
+  const Eigen::Vector2d left_right = eig.eigenvectors().col(1);
+  Eigen::Vector2d forward(-left_right.y(), left_right.x());
+  const Eigen::Vector2d to_camera(person.camera_center_world_m.x() - mean.x(),
+                                  person.camera_center_world_m.z() - mean.y());
+  if (forward.dot(to_camera) < 0.0) forward = -forward;
+  // Headings about +Y: 0 = +Z, + towards +X, i.e. counter-clockwise seen from above, the sense
+  // of a turn to the person's own left.
+  const double heading = std::atan2(forward.x(), forward.y());
+  const double camera_heading = std::atan2(to_camera.x(), to_camera.y());
+  estimate.torso_yaw_rad = common::WrapAngle(heading - camera_heading);
+  estimate.valid = true;
+  return estimate;
+}
+
+}  // namespace posebench::reference

@@ -1,0 +1,45 @@
+// Reference estimator: torso orientation from the principal axes of the person's depth points.
+//
+// A floor for the reports to compare paper 000's method with, not a paper's method. It finds
+// the person in the depth image without labels (person_points.h), takes the points of the torso
+// band, and reads the torso's left-right axis as the major principal axis of those points
+// projected on the floor; the facing direction is its perpendicular. Depth alone cannot tell
+// front from back, so it reports the hemisphere facing the camera: |yaw| <= 90 deg.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "algorithms/common/estimator.h"
+#include "algorithms/reference/person_points.h"
+
+namespace posebench::reference {
+
+class TorsoPcaEstimator final : public common::Estimator {
+ public:
+  struct Options {
+    PersonSegmenterOptions segmenter;
+    /// Torso band: from band_low to band_high of the person's top height above the floor
+    /// (fractions of the segmented height; chest to below the shoulders).
+    double band_low = 0.55;
+    double band_high = 0.78;
+    /// Fewest torso points for an estimate.
+    int min_torso_points = 50;
+    bool IsValid(std::string* error) const;
+    std::vector<common::OptionField> Fields();
+  };
+
+  explicit TorsoPcaEstimator(const Options& options);
+  std::string Name() const override { return "torso_pca"; }
+  common::Inputs Needs() const override;
+  common::Outputs Gives() const override;
+  std::vector<std::pair<std::string, std::string>> OptionValues() const override;
+  void Reset() override;
+  common::Estimate Process(const common::Observation& observation) override;
+
+ private:
+  Options options_;
+  PersonSegmenter segmenter_;
+};
+
+}  // namespace posebench::reference
