@@ -25,6 +25,7 @@ Args::Args(const std::vector<std::string>& argv, std::set<std::string> flags,
           value = argv[++i];
         }
         values_[name] = value;
+        all_values_[name].push_back(value);
       } else {
         error_ = "unknown option --" + name;
         return;
@@ -38,6 +39,12 @@ Args::Args(const std::vector<std::string>& argv, std::set<std::string> flags,
 std::optional<std::string> Args::Option(const std::string& name) const {
   const auto it = values_.find(name);
   if (it == values_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::vector<std::string> Args::Options(const std::string& name) const {
+  const auto it = all_values_.find(name);
+  if (it == all_values_.end()) return {};
   return it->second;
 }
 

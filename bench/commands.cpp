@@ -8,8 +8,14 @@
 #include <thread>
 
 #include "bench/args.h"
+#include "bench/export_command.h"
 #include "bench/handoff.h"
 #include "bench/progress.h"
+#include "bench/render_command.h"
+#include "bench/registry.h"
+#include "bench/report/report_command.h"
+#include "bench/run_command.h"
+#include "bench/sweep_command.h"
 #include "bench/version.h"
 #include "sim/avatar/avatar.h"
 #include "sim/avatar/avatar_io.h"
@@ -33,12 +39,25 @@ depth and fish-eye frames with exact joint ground truth.
 usage: posebench <command> [options]
 
 commands:
+  run SUITE|SCENARIO --out RUN      render, run the estimators, score and time them; writes
+                                    a run folder (results JSON per scenario and estimator)
+  check RUN --baseline BASELINE     exit 1 when a figure is worse than the baseline allows
+  baseline RUN --out BASELINE       make RUN the committed baseline (on purpose only)
+  report RUN --out DIR              an HTML page (charts, worst frames) and a Markdown summary
+  eval ESTIMATES --scenario S --out RUN
+                                    score an external method's estimates (bench/PROTOCOL.md)
+  sweep SUITE --param NAME=A:B:STEP --out DIR
+                                    run a suite across values of an estimator option or an
+                                    avatar parameter; table, plot and the best value
   render SCENARIO|SUITE --out DIR   render a scenario, or every scenario of a suite, to
                                     sequence folders (images, depth, labels, ground truth,
                                     calibration, movie, contact sheet)
+  export SCENARIO|SUITE DIR         write a sequence without ground truth, for a method
+                                    outside posebench to estimate on (bench/PROTOCOL.md)
   avatar PRESET --out FILE.glb      export a preset's rigged, textured avatar as glTF
                                     (glTF 2.0, .glb or .gltf)
-  list presets|clips|props          the names a scenario file may use
+  list presets|clips|props|estimators
+                                    the names a scenario or suite file may use
   version                           posebench's version and the renderer it starts
   help [COMMAND]                    this text, or a command's options
 
@@ -72,7 +91,7 @@ _PART_ID attribute and the body parameters in extras. A scenario can use the fil
 assimp reads) with people[].mesh_file. `posebench list presets` lists the presets.
 )";
 
-constexpr const char* kListHelp = R"(usage: posebench list presets|clips|props
+constexpr const char* kListHelp = R"(usage: posebench list presets|clips|props|estimators
 )";
 
 int Usage(const std::string& message, const char* help) {
@@ -86,71 +105,6 @@ bool ParseSize(const std::string& s, cv::Size* out) {
   if (std::sscanf(s.c_str(), "%d%c%d", &w, &x, &h) != 3 || (x != 'x' && x != 'X')) return false;
   *out = cv::Size(w, h);
   return w > 0 && h > 0;
-}
-
-int RenderOne(const std::string& scenario_path, const std::string& out_dir, const Args& args,
-              const sim::WorldOptions& world_options, const sim::SequenceWriterOptions& base) {
-  sim::Scenario scenario;
-  std::string error;
-  if (!sim::LoadScenario(scenario_path, &scenario, &error)) {
-    std::fprintf(stderr, "posebench render: %s\n", error.c_str());
-    return 2;
-  }
-  auto world = sim::World::Create(scenario, world_options, &error);
-  if (!world) {
-    std::fprintf(stderr, "posebench render: %s\n", error.c_str());
-    return 2;
-  }
-  sim::SequenceWriterOptions wo = base;
-  wo.renderer_description = world->RendererDescription();
-  const int frames = world->NumFrames();
-  scenario.frames = frames;
-  auto writer = sim::SequenceWriter::Open(out_dir, scenario, wo, &error);
-  if (!writer) {
-    std::fprintf(stderr, "posebench render: %s\n", error.c_str());
-    return 2;
-  }
-  ProgressBar bar("render " + scenario.name, frames, !args.Flag("quiet"));
-  const auto start = std::chrono::steady_clock::now();
-  // Render on this thread and encode + write on another: the 2 cores overlap. Frames are
-  // written in order, so the output does not depend on the timing.
-  Handoff<sim::WorldFrame> handoff(2);
-  std::string write_error;
-  std::thread consumer([&] {
-    int done = 0;
-    while (sim::WorldFrame* f = handoff.AcquireReady()) {
-      const bool ok = writer->Write(*f, &write_error);
-      handoff.Release(f);
-      if (!ok) {
-        handoff.Abort();
-        return;
-      }
-      bar.Update(++done);
-    }
-  });
-  for (int i = 0; i < frames; ++i) {
-    sim::WorldFrame* f = handoff.AcquireFree();
-    if (!f) break;
-    world->RenderFrame(i, f);
-    handoff.Publish(f);
-  }
-  handoff.Close();
-  consumer.join();
-  if (!write_error.empty()) {
-    bar.Finish();
-    std::fprintf(stderr, "posebench render: %s\n", write_error.c_str());
-    return 1;
-  }
-  bar.Finish();
-  if (!writer->Finish(&error)) {
-    std::fprintf(stderr, "posebench render: %s\n", error.c_str());
-    return 1;
-  }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%s: %d frames, %zu camera(s), %.1f frames/s (render and write overlapped, %u cores)\n  -> %s\n  sha256 %s\n",
-              scenario.name.c_str(), frames, scenario.cameras.size(), frames / std::max(seconds, 1e-9), std::thread::hardware_concurrency(),
-              out_dir.c_str(), writer->sequence_hash().c_str());
-  return 0;
 }
 
 int Render(const std::vector<std::string>& argv) {
@@ -193,7 +147,9 @@ int Render(const std::vector<std::string>& argv) {
     std::fprintf(stderr, "posebench render: %s: no such file\n", input.c_str());
     return 2;
   }
-  if (!sim::IsSuiteFile(input)) return RenderOne(input, *out, args, world_options, wo);
+  if (!sim::IsSuiteFile(input)) {
+    return RenderScenarioToSequence("render", input, *out, !args.Flag("quiet"), world_options, wo);
+  }
 
   sim::Suite suite;
   std::string error;
@@ -212,7 +168,8 @@ int Render(const std::vector<std::string>& argv) {
   for (const auto& path : suite.scenario_paths) {
     sim::Scenario s;
     sim::LoadScenario(path, &s, &error);
-    const int rc = RenderOne(path, (fs::path(*out) / s.name).string(), args, world_options, wo);
+    const int rc = RenderScenarioToSequence("render", path, (fs::path(*out) / s.name).string(),
+                                            !args.Flag("quiet"), world_options, wo);
     if (rc != 0) return rc;
   }
   return 0;
@@ -248,7 +205,7 @@ int ExportAvatar(const std::vector<std::string>& argv) {
 }
 
 int List(const std::vector<std::string>& argv) {
-  if (argv.size() != 1) return Usage("list takes one of presets, clips, props", kListHelp);
+  if (argv.size() != 1) return Usage("list takes one of presets, clips, props, estimators", kListHelp);
   if (argv[0] == "presets") {
     for (const auto& p : sim::AvatarPresets()) {
       std::printf("%-16s height %.2f m, width factor %.2f\n", p.name.c_str(), p.body.height_m,
@@ -256,6 +213,8 @@ int List(const std::vector<std::string>& argv) {
     }
   } else if (argv[0] == "clips") {
     for (const auto& c : sim::ClipNames()) std::printf("%s\n", c.c_str());
+  } else if (argv[0] == "estimators") {
+    for (const auto& e : Estimators()) std::printf("%-16s %s\n", e.name.c_str(), e.description.c_str());
   } else if (argv[0] == "props") {
     for (const auto& k : sim::PropKinds()) std::printf("%s\n", k.c_str());
   } else {
@@ -288,16 +247,37 @@ int RunCommandLine(const std::vector<std::string>& args) {
   if (cmd == "help" || cmd == "--help" || cmd == "-h") {
     if (!rest.empty() && rest[0] == "render") {
       std::fputs(kRenderHelp, stdout);
+    } else if (!rest.empty() && rest[0] == "export") {
+      std::fputs(ExportHelp(), stdout);
     } else if (!rest.empty() && rest[0] == "avatar") {
       std::fputs(kAvatarHelp, stdout);
     } else if (!rest.empty() && rest[0] == "list") {
       std::fputs(kListHelp, stdout);
+    } else if (!rest.empty() && rest[0] == "run") {
+      std::fputs(kRunHelp, stdout);
+    } else if (!rest.empty() && rest[0] == "check") {
+      std::fputs(kCheckHelp, stdout);
+    } else if (!rest.empty() && rest[0] == "baseline") {
+      std::fputs(kBaselineHelp, stdout);
+    } else if (!rest.empty() && rest[0] == "report") {
+      std::fputs(report::kReportHelp, stdout);
+    } else if (!rest.empty() && rest[0] == "eval") {
+      std::fputs(kEvalHelp, stdout);
+    } else if (!rest.empty() && rest[0] == "sweep") {
+      std::fputs(kSweepHelp, stdout);
     } else {
       std::fputs(kMainHelp, stdout);
     }
     return 0;
   }
+  if (cmd == "run") return RunRun(rest);
+  if (cmd == "check") return RunCheck(rest);
+  if (cmd == "baseline") return RunBaseline(rest);
+  if (cmd == "eval") return RunEval(rest);
+  if (cmd == "report") return report::RunReport(rest);
+  if (cmd == "sweep") return RunSweep(rest);
   if (cmd == "render") return Render(rest);
+  if (cmd == "export") return RunExport(rest);
   if (cmd == "avatar") return ExportAvatar(rest);
   if (cmd == "list") return List(rest);
   if (cmd == "version" || cmd == "--version") return Version();

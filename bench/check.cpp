@@ -1,0 +1,133 @@
+#include "bench/check.h"
+
+#include <cmath>
+#include <limits>
+
+namespace posebench::bench {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double Value(const json& figure) {
+  if (!figure.is_object() || !figure.contains("value") || !figure["value"].is_number()) return kNaN;
+  return figure["value"].get<double>();
+}
+
+const json* Figures(const json& results) {
+  if (!results.contains("summary") || !results["summary"].contains("figures")) return nullptr;
+  return &results["summary"]["figures"];
+}
+
+const json* FindTiming(const json& timing, const std::string& scenario, const std::string& estimator) {
+  if (!timing.is_object() || !timing.contains("runs")) return nullptr;
+  for (const json& r : timing["runs"]) {
+    if (r.value("scenario", "") == scenario && r.value("estimator", "") == estimator) return &r;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+CheckSummary CheckAgainstBaseline(const RunFolder& run, const RunFolder& baseline,
+                                  const CheckConfig& config) {
+  CheckSummary s;
+  auto fail = [&](CheckRow row, const std::string& note) {
+    row.failed = true;
+    row.note = note;
+    ++s.failures;
+    s.rows.push_back(std::move(row));
+  };
+  // Sequences that changed: figures may move for a reason outside the estimators.
+  if (baseline.index.contains("scenarios") && run.index.contains("scenarios")) {
+    for (const json& b : baseline.index["scenarios"]) {
+      for (const json& r : run.index["scenarios"]) {
+        if (r.value("name", "") == b.value("name", "") &&
+            r.value("observation_hash_sha256", "") != b.value("observation_hash_sha256", "")) {
+          s.notes.push_back(b.value("name", "") + ": the observed sequence differs from the baseline's (hash " +
+                            r.value("observation_hash_sha256", "").substr(0, 12) + " vs " +
+                            b.value("observation_hash_sha256", "").substr(0, 12) +
+                            "): the scene, renderer or Mesa version changed");
+        }
+      }
+    }
+  }
+  for (const auto& [key, base_doc] : baseline.results) {
+    const std::string scenario = base_doc.value("scenario", "");
+    const std::string estimator = base_doc.value("estimator", "");
+    CheckRow missing{scenario, estimator, "(results)", kNaN, kNaN, 0, 0, false, ""};
+    const auto it = run.results.find(key);
+    if (it == run.results.end()) {
+      fail(missing, "the run has no results for this pair");
+      continue;
+    }
+    const json* base_figures = Figures(base_doc);
+    const json* run_figures = Figures(it->second);
+    if (!base_figures || !run_figures) {
+      if (base_figures && !run_figures) fail(missing, "the run has no figures (skipped?)");
+      continue;
+    }
+    for (const auto& [name, base_fig] : base_figures->items()) {
+      const double b = Value(base_fig);
+      const double c = run_figures->contains(name) ? Value((*run_figures)[name]) : kNaN;
+      ++s.figures_compared;
+      CheckRow row{scenario, estimator, name, b, c, 0, 0, false, ""};
+      if (std::isnan(b)) {
+        if (!std::isnan(c)) {
+          row.note = "new";
+          s.rows.push_back(row);
+        }
+        continue;
+      }
+      if (std::isnan(c)) {
+        fail(row, "no value in the run");
+        continue;
+      }
+      const bool lower_better = base_fig.value("better", "lower") == "lower";
+      row.worsening = lower_better ? c - b : b - c;
+      const double* tol = FindForFigure(config.tolerances, scenario, estimator, name);
+      // Results are deterministic; the floor only absorbs the 1e-6 rounding of the files.
+      row.allowed = tol ? *tol : std::max(1e-6, std::abs(b) * config.default_tolerance_percent / 100.0);
+      if (row.worsening > row.allowed) {
+        fail(row, "worse than the baseline by more than the tolerance");
+      } else if (row.worsening != 0.0) {
+        s.rows.push_back(row);
+      }
+    }
+    for (const auto& [name, fig] : run_figures->items()) {
+      const double c = Value(fig);
+      const FigureBound* bound = FindForFigure(config.bounds, scenario, estimator, name);
+      if (!bound) continue;
+      CheckRow row{scenario, estimator, name, kNaN, c, 0, 0, false, "bound"};
+      if (std::isnan(c)) {
+        fail(row, "no value to hold against its bound");
+      } else if (bound->min && c < *bound->min) {
+        row.allowed = *bound->min;
+        fail(row, "below its bound min");
+      } else if (bound->max && c > *bound->max) {
+        row.allowed = *bound->max;
+        fail(row, "above its bound max");
+      }
+    }
+    const json* bt = FindTiming(baseline.timing, scenario, estimator);
+    const json* rt = FindTiming(run.timing, scenario, estimator);
+    if (bt && rt && (*bt)["relative_cost"].is_number() && (*rt)["relative_cost"].is_number()) {
+      const double b = (*bt)["relative_cost"].get<double>();
+      const double c = (*rt)["relative_cost"].get<double>();
+      if (b > 0) {
+        CheckRow row{scenario, estimator, "speed.relative_cost", b, c, c / b - 1.0,
+                     config.speed_tolerance_ratio - 1.0, false, "speed"};
+        if (c / b > config.speed_tolerance_ratio) {
+          fail(row, "slower, relative to the reference workload, than the baseline allows");
+        } else if (std::abs(c / b - 1.0) > 0.1) {
+          s.rows.push_back(row);  // timing noise below 10 % is not worth a line
+        }
+      }
+    }
+  }
+  return s;
+}
+
+}  // namespace posebench::bench

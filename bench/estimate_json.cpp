@@ -1,0 +1,498 @@
+#include "bench/estimate_json.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "algorithms/common/rotation.h"
+#include "sim/sequence/ground_truth_json.h"
+#include "sim/sequence/json_fields.h"
+
+namespace posebench::bench {
+namespace {
+
+namespace fs = std::filesystem;
+using common::Output;
+using nlohmann::json;
+using nlohmann::ordered_json;
+using sim::JsonBool;
+using sim::JsonFail;
+using sim::JsonIndexKey;
+using sim::JsonInt;
+using sim::JsonKey;
+using sim::JsonNumber;
+using sim::JsonNumbers;
+using sim::JsonString;
+using sim::Round6;
+
+const char* JointNameOf(int j) { return common::JointName(static_cast<common::Joint>(j)); }
+const char* DofNameOf(int d) { return common::GetDofInfo(static_cast<common::Dof>(d)).name; }
+
+std::string OutputList() {
+  std::string s;
+  for (Output o : common::kAllOutputs)
+    s += std::string(s.empty() ? "" : ", ") + common::OutputName(o);
+  return s;
+}
+
+template <typename NameOf>
+std::string NameList(int n, NameOf name_of) {
+  std::string s;
+  for (int i = 0; i < n; ++i) s += std::string(i == 0 ? "" : ", ") + name_of(i);
+  return s;
+}
+
+bool ValidEstimatorName(const std::string& name) {
+  if (name.empty()) return false;
+  for (char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '_' || c == '-' || c == '.';
+    if (!ok) return false;
+  }
+  return true;
+}
+
+/// The frame-line keys and the output each needs (nullopt: always allowed).
+struct LineKey {
+  const char* name;
+  std::optional<Output> output;
+};
+constexpr LineKey kLineKeys[] = {
+    {"frame", std::nullopt},
+    {"valid", std::nullopt},
+    {"reason", std::nullopt},
+    {"camera", std::nullopt},
+    {"torso_yaw_deg", Output::kTorsoYaw},
+    {"head_yaw_deg", Output::kHeadYaw},
+    {"joints_world_m", Output::kJoints},
+    {"dof_deg", Output::kJointAngles},
+    {"floor_xz_m", Output::kFloorPosition},
+    {"posture", Output::kPosture},
+    {"blobs", Output::kBlobs},
+};
+
+bool Deg(const json& value, const std::string& key, double* rad, std::string* error) {
+  double deg = 0.0;
+  if (!JsonNumber(value, key, &deg, error)) return false;
+  *rad = common::WrapAngle(common::DegToRad(deg));
+  return true;
+}
+
+/// An object whose keys are among the n names; requires all n. Unknown names say which are
+/// allowed.
+template <typename NameOf, typename Read>
+bool AllNames(const json& value, const std::string& key, int n, NameOf name_of, const char* what,
+              Read read, std::string* error) {
+  if (!value.is_object())
+    return JsonFail(key, std::string("an object of the ") + what, value, error);
+  for (const auto& item : value.items()) {
+    int index = -1;
+    for (int i = 0; i < n && index < 0; ++i) {
+      if (item.key() == name_of(i)) index = i;
+    }
+    if (index < 0) {
+      *error = JsonKey(key, item.key()) + ": unknown name (expected the " + what + ": " +
+               NameList(n, name_of) + ")";
+      return false;
+    }
+    if (!read(item.value(), JsonKey(key, item.key()), index)) return false;
+  }
+  for (int i = 0; i < n; ++i) {
+    if (!value.contains(name_of(i))) {
+      *error = key + ": missing \"" + name_of(i) + "\" (all " + std::to_string(n) + " " + what +
+               " are required)";
+      return false;
+    }
+  }
+  return true;
+}
+
+bool BlobFromJson(const json& value, const std::string& key, common::TrackedBlob* blob,
+                  std::string* error) {
+  if (!sim::JsonCheckObject(value, key, {"track_id", "camera", "box_px", "is_person"},
+                            {"track_id", "box_px"}, error) ||
+      !JsonInt(value["track_id"], JsonKey(key, "track_id"), &blob->track_id, error)) {
+    return false;
+  }
+  if (value.contains("camera")) {
+    if (!JsonInt(value["camera"], JsonKey(key, "camera"), &blob->camera_index, error)) return false;
+    if (blob->camera_index < 0)
+      return JsonFail(JsonKey(key, "camera"), "a camera index >= 0", value["camera"], error);
+  }
+  if (value.contains("is_person") &&
+      !JsonBool(value["is_person"], JsonKey(key, "is_person"), &blob->is_person, error)) {
+    return false;
+  }
+  double box[4];
+  const std::string box_key = JsonKey(key, "box_px");
+  if (!JsonNumbers(value["box_px"], box_key, 4, box, error)) return false;
+  if (box[2] < 0 || box[3] < 0) {
+    return JsonFail(box_key, "[x, y, width, height] with width and height >= 0", value["box_px"],
+                    error);
+  }
+  blob->x_px = box[0];
+  blob->y_px = box[1];
+  blob->width_px = box[2];
+  blob->height_px = box[3];
+  return true;
+}
+
+}  // namespace
+
+ordered_json EstimatesHeaderToJson(const std::string& estimator, common::Outputs outputs) {
+  ordered_json names = ordered_json::array();
+  for (Output o : common::kAllOutputs) {
+    if (common::Has(outputs, o)) names.push_back(common::OutputName(o));
+  }
+  ordered_json header;
+  header["schema"] = kEstimatesSchema;
+  header["estimator"] = estimator;
+  header["outputs"] = names;
+  return header;
+}
+
+bool EstimatesHeaderFromJson(const json& header, std::string* estimator, common::Outputs* outputs,
+                             std::string* error) {
+  if (!header.is_object() || header.contains("frame")) {
+    *error = std::string("expected the header line first: {\"schema\":\"") + kEstimatesSchema +
+             "\",\"estimator\":\"NAME\",\"outputs\":[...]}";
+    return false;
+  }
+  if (!sim::JsonCheckObject(header, "", {"schema", "estimator", "outputs"},
+                            {"schema", "estimator", "outputs"}, error)) {
+    return false;
+  }
+  std::string schema;
+  if (!JsonString(header["schema"], "schema", &schema, error)) return false;
+  if (schema != kEstimatesSchema)
+    return JsonFail("schema", std::string("\"") + kEstimatesSchema + "\"", header["schema"], error);
+  if (!JsonString(header["estimator"], "estimator", estimator, error)) return false;
+  if (!ValidEstimatorName(*estimator)) {
+    return JsonFail("estimator", "a name of letters, digits, '_', '-' and '.'", header["estimator"],
+                    error);
+  }
+  const json& list = header["outputs"];
+  if (!list.is_array() || list.empty())
+    return JsonFail("outputs", "a non-empty array of output names (" + OutputList() + ")", list,
+                    error);
+  *outputs = 0;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string key = JsonIndexKey("outputs", i);
+    const auto output =
+        list[i].is_string() ? common::OutputFromName(list[i].get<std::string>()) : std::nullopt;
+    if (!output) return JsonFail(key, "one of " + OutputList(), list[i], error);
+    if (common::Has(*outputs, *output)) return JsonFail(key, "each output once", list[i], error);
+    *outputs |= static_cast<common::Outputs>(*output);
+  }
+  return true;
+}
+
+bool EstimateToJson(int frame, const common::Estimate& e, common::Outputs outputs,
+                    ordered_json* out, std::string* error) {
+  const std::string at = "frame " + std::to_string(frame) + ": ";
+  const auto declared = [&](Output o, const char* field) {
+    if (common::Has(outputs, o)) return true;
+    *error = at + field + " is set but \"" + common::OutputName(o) +
+             "\" is not among the declared outputs";
+    return false;
+  };
+  // A finite number rounded for the file (JSON has no NaN; the reader would refuse null).
+  const auto finite = [&](double value, const char* field, double* rounded) {
+    if (!std::isfinite(value)) {
+      *error = at + field + ": not a finite number";
+      return false;
+    }
+    *rounded = Round6(value);
+    return true;
+  };
+  ordered_json line;
+  line["frame"] = frame;
+  line["valid"] = e.valid;
+  if (!e.reason.empty()) line["reason"] = e.reason;
+  line["camera"] = e.camera_index;
+  double v = 0.0;
+  if (e.torso_yaw_rad) {
+    if (!declared(Output::kTorsoYaw, "torso_yaw_rad") ||
+        !finite(common::RadToDeg(*e.torso_yaw_rad), "torso_yaw_rad", &v)) {
+      return false;
+    }
+    line["torso_yaw_deg"] = v;
+  }
+  if (e.head_yaw_rad) {
+    if (!declared(Output::kHeadYaw, "head_yaw_rad") ||
+        !finite(common::RadToDeg(*e.head_yaw_rad), "head_yaw_rad", &v)) {
+      return false;
+    }
+    line["head_yaw_deg"] = v;
+  }
+  if (e.joints_world_m) {
+    if (!declared(Output::kJoints, "joints_world_m")) return false;
+    ordered_json joints;
+    for (int j = 0; j < common::kNumJoints; ++j) {
+      ordered_json p = ordered_json::array();
+      for (int k = 0; k < 3; ++k) {
+        if (!finite((*e.joints_world_m)[j][k], "joints_world_m", &v)) return false;
+        p.push_back(v);
+      }
+      joints[JointNameOf(j)] = p;
+    }
+    line["joints_world_m"] = joints;
+  }
+  if (e.dof_rad) {
+    if (!declared(Output::kJointAngles, "dof_rad")) return false;
+    ordered_json dof;
+    for (int d = 0; d < common::kNumArticulatedDof; ++d) {
+      if (!finite(common::RadToDeg((*e.dof_rad)[d]), "dof_rad", &v)) return false;
+      dof[DofNameOf(d)] = v;
+    }
+    line["dof_deg"] = dof;
+  }
+  if (e.floor_position_world_m) {
+    double x = 0.0, z = 0.0;
+    if (!declared(Output::kFloorPosition, "floor_position_world_m") ||
+        !finite(e.floor_position_world_m->x(), "floor_position_world_m", &x) ||
+        !finite(e.floor_position_world_m->z(), "floor_position_world_m", &z)) {
+      return false;
+    }
+    line["floor_xz_m"] = ordered_json::array({x, z});
+  }
+  if (e.posture) {
+    if (!declared(Output::kPosture, "posture")) return false;
+    line["posture"] = common::PostureName(*e.posture);
+  }
+  if (!e.blobs.empty() && !declared(Output::kBlobs, "blobs")) return false;
+  if (common::Has(outputs, Output::kBlobs)) {
+    ordered_json blobs = ordered_json::array();
+    for (const common::TrackedBlob& b : e.blobs) {
+      ordered_json blob;
+      blob["track_id"] = b.track_id;
+      blob["camera"] = b.camera_index;
+      ordered_json box = ordered_json::array();
+      for (double c : {b.x_px, b.y_px, b.width_px, b.height_px}) {
+        if (!finite(c, "blobs box", &v)) return false;
+        box.push_back(v);
+      }
+      blob["box_px"] = box;
+      blob["is_person"] = b.is_person;
+      blobs.push_back(blob);
+    }
+    line["blobs"] = blobs;
+  }
+  *out = std::move(line);
+  return true;
+}
+
+bool EstimateFromJson(const json& line, common::Outputs outputs, int* frame, common::Estimate* out,
+                      std::string* error) {
+  *out = common::Estimate();
+  out->valid = true;
+  if (!line.is_object()) return JsonFail("line", "an object", line, error);
+  for (const auto& item : line.items()) {
+    const LineKey* key = nullptr;
+    for (const LineKey& k : kLineKeys) {
+      if (item.key() == k.name) key = &k;
+    }
+    if (!key) {
+      std::string list;
+      for (const LineKey& k : kLineKeys) list += std::string(list.empty() ? "" : ", ") + k.name;
+      *error = item.key() + ": unknown key (expected one of: " + list + ")";
+      return false;
+    }
+    if (key->output && !common::Has(outputs, *key->output)) {
+      *error = item.key() + ": \"" + common::OutputName(*key->output) +
+               "\" is not among the header's outputs (declare it there, or leave the key out)";
+      return false;
+    }
+  }
+  const auto frame_it = line.find("frame");
+  if (frame_it == line.end()) {
+    *error = "frame: missing (every line after the header names its frame)";
+    return false;
+  }
+  if (!JsonInt(*frame_it, "frame", frame, error)) return false;
+  if (line.contains("valid") && !JsonBool(line["valid"], "valid", &out->valid, error)) return false;
+  if (line.contains("reason") && !JsonString(line["reason"], "reason", &out->reason, error))
+    return false;
+  if (line.contains("camera")) {
+    if (!JsonInt(line["camera"], "camera", &out->camera_index, error)) return false;
+    if (out->camera_index < 0)
+      return JsonFail("camera", "a camera index >= 0", line["camera"], error);
+  }
+  double rad = 0.0;
+  if (line.contains("torso_yaw_deg")) {
+    if (!Deg(line["torso_yaw_deg"], "torso_yaw_deg", &rad, error)) return false;
+    out->torso_yaw_rad = rad;
+  }
+  if (line.contains("head_yaw_deg")) {
+    if (!Deg(line["head_yaw_deg"], "head_yaw_deg", &rad, error)) return false;
+    out->head_yaw_rad = rad;
+  }
+  if (line.contains("joints_world_m")) {
+    std::array<Eigen::Vector3d, common::kNumJoints> joints;
+    if (!AllNames(
+            line["joints_world_m"], "joints_world_m", common::kNumJoints, JointNameOf,
+            "H-anim joints",
+            [&](const json& v, const std::string& k, int j) {
+              return sim::JsonVector<3>(v, k, &joints[j], error);
+            },
+            error)) {
+      return false;
+    }
+    out->joints_world_m = joints;
+  }
+  if (line.contains("dof_deg")) {
+    std::array<double, common::kNumArticulatedDof> dof{};
+    if (!AllNames(
+            line["dof_deg"], "dof_deg", common::kNumArticulatedDof, DofNameOf, "articulated DOF",
+            [&](const json& v, const std::string& k, int d) {
+              double deg = 0.0;
+              if (!JsonNumber(v, k, &deg, error)) return false;
+              dof[d] = common::DegToRad(deg);
+              return true;
+            },
+            error)) {
+      return false;
+    }
+    out->dof_rad = dof;
+  }
+  if (line.contains("floor_xz_m")) {
+    double xz[2];
+    if (!JsonNumbers(line["floor_xz_m"], "floor_xz_m", 2, xz, error)) return false;
+    out->floor_position_world_m = Eigen::Vector3d(xz[0], 0.0, xz[1]);
+  }
+  if (line.contains("posture")) {
+    const json& p = line["posture"];
+    const auto posture =
+        p.is_string() ? common::PostureFromName(p.get<std::string>()) : std::nullopt;
+    if (!posture) return JsonFail("posture", "\"standing\", \"sitting\" or \"lying\"", p, error);
+    out->posture = *posture;
+  }
+  if (line.contains("blobs")) {
+    const json& blobs = line["blobs"];
+    if (!blobs.is_array()) return JsonFail("blobs", "an array of blobs", blobs, error);
+    out->blobs.resize(blobs.size());
+    for (std::size_t i = 0; i < blobs.size(); ++i) {
+      if (!BlobFromJson(blobs[i], JsonIndexKey("blobs", i), &out->blobs[i], error)) return false;
+    }
+  }
+  return true;
+}
+
+bool ReadEstimatesFile(const std::string& path, int num_frames, EstimatesFile* out,
+                       std::string* error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    *error = path + ": cannot open";
+    return false;
+  }
+  *out = EstimatesFile();
+  if (num_frames >= 0) out->frames.assign(num_frames, std::nullopt);
+  bool have_header = false;
+  int last_frame = -1;
+  std::string text;
+  for (int line = 1; std::getline(in, text); ++line) {
+    if (!text.empty() && text.back() == '\r') text.pop_back();  // tolerate CRLF files
+    if (text.find_first_not_of(" \t") == std::string::npos) continue;
+    const std::string at = path + ":" + std::to_string(line) + ": ";
+    json j;
+    try {
+      j = json::parse(text);
+    } catch (const json::parse_error& e) {
+      std::string m = e.what();
+      if (const auto p = m.find("] "); p != std::string::npos) m = m.substr(p + 2);
+      if (const auto p = m.find("line 1, "); p != std::string::npos)
+        m = m.substr(0, p) + m.substr(p + 8);
+      *error = at + "not valid JSON: " + m;
+      return false;
+    }
+    if (!have_header) {
+      if (!EstimatesHeaderFromJson(j, &out->estimator, &out->outputs, error)) {
+        error->insert(0, at);
+        return false;
+      }
+      have_header = true;
+      continue;
+    }
+    int frame = -1;
+    common::Estimate estimate;
+    if (!EstimateFromJson(j, out->outputs, &frame, &estimate, error)) {
+      error->insert(0, at);
+      return false;
+    }
+    if (frame < 0 || (num_frames >= 0 && frame >= num_frames)) {
+      *error = at + "frame: expected 0 to " + std::to_string(num_frames - 1) +
+               " (the sequence has " + std::to_string(num_frames) + " frames), got " +
+               std::to_string(frame);
+      if (num_frames < 0)
+        *error = at + "frame: expected a frame >= 0, got " + std::to_string(frame);
+      return false;
+    }
+    if (frame <= last_frame) {
+      *error = at + "frame: expected a frame after " + std::to_string(last_frame) +
+               " (frames in increasing order, each at most once), got " + std::to_string(frame);
+      return false;
+    }
+    last_frame = frame;
+    if (num_frames < 0) out->frames.resize(frame + 1);
+    out->frames[frame] = std::move(estimate);
+  }
+  if (in.bad()) {
+    *error = path + ": read failed";
+    return false;
+  }
+  if (!have_header) {
+    *error = path + ": empty (expected the header line {\"schema\":\"" +
+             std::string(kEstimatesSchema) + "\",\"estimator\":\"NAME\",\"outputs\":[...]})";
+    return false;
+  }
+  return true;
+}
+
+bool WriteEstimatesFile(const std::string& path, const EstimatesFile& file, std::string* error) {
+  if (!ValidEstimatorName(file.estimator)) {
+    *error = path + ": estimator: expected a name of letters, digits, '_', '-' and '.', got \"" +
+             file.estimator + "\"";
+    return false;
+  }
+  if (file.outputs == 0) {
+    *error = path + ": outputs: expected at least one output";
+    return false;
+  }
+  // Build the whole text first: a bad estimate leaves no file behind.
+  std::string text = EstimatesHeaderToJson(file.estimator, file.outputs).dump() + "\n";
+  for (std::size_t i = 0; i < file.frames.size(); ++i) {
+    if (!file.frames[i]) continue;
+    ordered_json line;
+    if (!EstimateToJson(static_cast<int>(i), *file.frames[i], file.outputs, &line, error)) {
+      error->insert(0, path + ": ");
+      return false;
+    }
+    text += line.dump() + "\n";
+  }
+  const fs::path target(path);
+  const fs::path tmp = target.string() + ".tmp-" + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.close();
+    if (out.fail()) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      *error = tmp.string() + ": write failed";
+      return false;
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    *error = "cannot move " + tmp.string() + " to " + path + ": " + ec.message();
+    fs::remove(tmp, ec);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace posebench::bench

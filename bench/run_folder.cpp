@@ -1,0 +1,114 @@
+#include "bench/run_folder.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace posebench::bench {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string DumpJson(const json& j) { return j.dump(2) + "\n"; }
+
+namespace {
+
+bool ReadJsonFile(const std::string& path, const char* schema, json* out, std::string* error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    *error = path + ": cannot open (no such file?)";
+    return false;
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    *out = json::parse(text.str());
+  } catch (const json::parse_error& e) {
+    *error = path + ": not valid JSON: " + e.what();
+    return false;
+  }
+  if (!out->is_object() || !out->contains("schema") || (*out)["schema"] != schema) {
+    *error = path + ": expected a document with \"schema\": \"" + schema + "\"";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool ReadRunFolder(const std::string& path, RunFolder* out, std::string* error) {
+  RunFolder r;
+  r.path = path;
+  if (!fs::is_directory(path)) {
+    *error = path + ": not a run folder (no such directory)";
+    return false;
+  }
+  const std::string index = (fs::path(path) / "run.json").string();
+  if (!ReadJsonFile(index, kRunSchema, &r.index, error)) return false;
+  if (!r.index.contains("results") || !r.index["results"].is_array()) {
+    *error = index + ": expected \"results\": a list of results files";
+    return false;
+  }
+  for (const json& rel : r.index["results"]) {
+    if (!rel.is_string()) {
+      *error = index + ": \"results\" must list file names";
+      return false;
+    }
+    json doc;
+    if (!ReadJsonFile((fs::path(path) / rel.get<std::string>()).string(), kResultsSchema, &doc, error)) return false;
+    if (!doc.contains("scenario") || !doc.contains("estimator")) {
+      *error = (fs::path(path) / rel.get<std::string>()).string() + ": expected \"scenario\" and \"estimator\"";
+      return false;
+    }
+    if (!doc["scenario"].is_string() || !doc["estimator"].is_string()) {
+      *error = (fs::path(path) / rel.get<std::string>()).string() + ": \"scenario\" and \"estimator\" must be strings";
+      return false;
+    }
+    // The key first: the right side of an assignment is evaluated before the left (C++17).
+    const std::string key = doc["scenario"].get<std::string>() + "/" + doc["estimator"].get<std::string>();
+    r.results[key] = std::move(doc);
+  }
+  const std::string timing = (fs::path(path) / "timing.json").string();
+  if (fs::exists(timing) && !ReadJsonFile(timing, kTimingSchema, &r.timing, error)) return false;
+  *out = std::move(r);
+  return true;
+}
+
+json CheckConfigToJson(const CheckConfig& check) {
+  json bounds = json::object();
+  for (const auto& [k, b] : check.bounds) {
+    json o = json::object();
+    if (b.min) o["min"] = *b.min;
+    if (b.max) o["max"] = *b.max;
+    bounds[k] = o;
+  }
+  json tol = json::object();
+  for (const auto& [k, v] : check.tolerances) tol[k] = v;
+  return json{{"tolerances", tol},
+              {"default_tolerance_percent", check.default_tolerance_percent},
+              {"bounds", bounds},
+              {"speed_tolerance_ratio", check.speed_tolerance_ratio}};
+}
+
+bool CheckConfigFromJson(const json& j, CheckConfig* out, std::string* error) {
+  try {
+    CheckConfig c;
+    for (const auto& [k, v] : j.at("tolerances").items()) c.tolerances[k] = v.get<double>();
+    c.default_tolerance_percent = j.at("default_tolerance_percent").get<double>();
+    for (const auto& [k, v] : j.at("bounds").items()) {
+      FigureBound b;
+      if (v.contains("min")) b.min = v["min"].get<double>();
+      if (v.contains("max")) b.max = v["max"].get<double>();
+      c.bounds[k] = b;
+    }
+    c.speed_tolerance_ratio = j.at("speed_tolerance_ratio").get<double>();
+    if (!c.IsValid(error)) return false;
+    *out = std::move(c);
+    return true;
+  } catch (const json::exception& e) {
+    *error = std::string("check settings: ") + e.what();
+    return false;
+  }
+}
+
+}  // namespace posebench::bench

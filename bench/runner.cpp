@@ -1,0 +1,241 @@
+#include "bench/runner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "bench/handoff.h"
+#include "bench/machine.h"
+#include "sim/sequence/ground_truth_json.h"
+#include "sim/sequence/sequence_writer.h"
+#include "sim/sequence/sha256.h"
+
+namespace posebench::bench {
+
+using nlohmann::json;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double MsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+class WorldSource final : public FrameSource {
+ public:
+  explicit WorldSource(std::unique_ptr<sim::World> world) : world_(std::move(world)) {}
+  const std::string& ScenarioName() const override { return world_->scenario().name; }
+  std::string ScenarioFile() const override { return world_->scenario().source_path; }
+  int NumFrames() const override { return world_->NumFrames(); }
+  double Fps() const override { return world_->scenario().fps; }
+  std::string Origin() const override { return "rendered"; }
+  std::string RendererDescription() const override { return world_->RendererDescription(); }
+  bool Read(int index, sim::WorldFrame* frame, std::string*) override {
+    world_->RenderFrame(index, frame);
+    return true;
+  }
+
+ private:
+  std::unique_ptr<sim::World> world_;
+};
+
+class SequenceSource final : public FrameSource {
+ public:
+  explicit SequenceSource(std::unique_ptr<sim::SequenceReader> reader) : reader_(std::move(reader)) {}
+  const std::string& ScenarioName() const override { return reader_->scenario_name(); }
+  std::string ScenarioFile() const override { return reader_->dir(); }
+  int NumFrames() const override { return reader_->NumFrames(); }
+  double Fps() const override { return reader_->fps(); }
+  std::string Origin() const override { return "sequence " + reader_->dir(); }
+  std::string RendererDescription() const override { return reader_->renderer_description(); }
+  bool Read(int index, sim::WorldFrame* frame, std::string* error) override {
+    return reader_->Read(index, frame, error);
+  }
+
+ private:
+  std::unique_ptr<sim::SequenceReader> reader_;
+};
+
+struct Slot {
+  sim::WorldFrame frame;
+  double source_ms = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<FrameSource> MakeWorldSource(std::unique_ptr<sim::World> world) {
+  return std::make_unique<WorldSource>(std::move(world));
+}
+
+std::unique_ptr<FrameSource> MakeSequenceSource(std::unique_ptr<sim::SequenceReader> reader) {
+  return std::make_unique<SequenceSource>(std::move(reader));
+}
+
+json InputsJson(common::Inputs inputs) {
+  json out = json::array();
+  for (common::Input i : common::kAllInputs) {
+    if (common::Has(inputs, i)) out.push_back(common::InputName(i));
+  }
+  return out;
+}
+
+json OutputsJson(common::Outputs outputs) {
+  json out = json::array();
+  for (common::Output o : common::kAllOutputs) {
+    if (common::Has(outputs, o)) out.push_back(common::OutputName(o));
+  }
+  return out;
+}
+
+bool RunSequence(FrameSource& source, const std::vector<EstimatorSpec>& specs,
+                 const RunSequenceOptions& options, SequenceRunResult* out, std::string* error) {
+  SequenceRunResult result;
+  result.scenario = source.ScenarioName();
+  result.scenario_file = source.ScenarioFile();
+  result.origin = source.Origin();
+  result.renderer = source.RendererDescription();
+  result.frames = source.NumFrames();
+  result.fps = source.Fps();
+
+  std::vector<std::unique_ptr<common::Estimator>> estimators;
+  for (const EstimatorSpec& spec : specs) {
+    auto e = spec.info->create(spec.settings, error);
+    if (!e) return false;
+    EstimatorRunResult r;
+    r.name = spec.info->name;
+    r.paper = spec.info->paper;
+    r.options = e->OptionValues();
+    r.needs = e->Needs();
+    r.gives = e->Gives();
+    r.scorer = std::make_unique<SequenceScorer>(r.gives, options.scoring);
+    r.frame_ms.reserve(static_cast<std::size_t>(result.frames));
+    result.estimators.push_back(std::move(r));
+    e->Reset();
+    estimators.push_back(std::move(e));
+  }
+
+  const auto start = Clock::now();
+  Handoff<Slot> handoff(2);
+  std::string consumer_error;
+  sim::Sha256 sha;
+  // Estimate on a second thread while this one renders the next frame.
+  std::thread consumer([&] {
+    common::Observation observation;
+    int done = 0;
+    while (Slot* slot = handoff.AcquireReady()) {
+      const sim::WorldFrame& frame = slot->frame;
+      result.source_ms.push_back(slot->source_ms);
+      sim::ObservationOf(frame, &observation);
+      for (const common::CameraObservation& c : observation.cameras) {
+        sim::HashCameraObservation(c.bgr, c.depth_m, &sha);
+      }
+      for (std::size_t k = 0; k < estimators.size(); ++k) {
+        EstimatorRunResult& r = result.estimators[k];
+        if (done == 0) {
+          const std::string missing = common::MissingInputs(r.needs, observation);
+          if (!missing.empty()) {
+            r.skipped = true;
+            r.skip_reason = r.name + " " + missing + "; " + result.scenario + " has none";
+          }
+        }
+        if (r.skipped) continue;
+        const auto t0 = Clock::now();
+        common::Estimate estimate = estimators[k]->Process(observation);
+        r.frame_ms.push_back(MsSince(t0));
+        r.scorer->Add(frame.index, estimate, frame.people);
+      }
+      handoff.Release(slot);
+      ++done;
+      if (options.progress) options.progress(done);
+    }
+  });
+  std::string source_error;
+  for (int i = 0; i < result.frames; ++i) {
+    Slot* slot = handoff.AcquireFree();
+    if (!slot) break;
+    const auto t0 = Clock::now();
+    if (!source.Read(i, &slot->frame, &source_error)) {
+      handoff.Release(slot);
+      break;
+    }
+    slot->source_ms = MsSince(t0);
+    handoff.Publish(slot);
+  }
+  handoff.Close();
+  consumer.join();
+  if (!source_error.empty()) {
+    *error = source_error;
+    return false;
+  }
+  if (!consumer_error.empty()) {
+    *error = consumer_error;
+    return false;
+  }
+  result.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  result.observation_hash = sha.HexDigest();
+  *out = std::move(result);
+  return true;
+}
+
+json ResultsJson(const std::string& suite, const SequenceRunResult& sequence,
+                 const EstimatorRunResult& estimator) {
+  json options = json::object();
+  for (const auto& [k, v] : estimator.options) options[k] = v;
+  json doc{
+      {"schema", "posebench.results/1"},
+      {"suite", suite},
+      {"scenario", sequence.scenario},
+      {"scenario_file", sequence.scenario_file},
+      {"estimator", estimator.name},
+      {"paper", estimator.paper},
+      {"options", options},
+      {"inputs", InputsJson(estimator.needs)},
+      {"outputs", OutputsJson(estimator.gives)},
+      // Outside help an estimator was given (a simulated detector, an initial skeleton), each
+      // with its noise model; the reference estimators need none.
+      {"sources", json::array()},
+      {"sequence",
+       {{"origin", sequence.origin},
+        {"frames", sequence.frames},
+        {"fps", sequence.fps},
+        {"observation_hash_sha256", sequence.observation_hash},
+        {"renderer", sequence.renderer}}},
+  };
+  if (estimator.skipped) {
+    doc["skipped"] = estimator.skip_reason;
+    return doc;
+  }
+  const SequenceScorer& s = *estimator.scorer;
+  json failures = json::object();
+  for (const auto& [reason, count] : s.Failures()) failures[reason] = count;
+  doc["summary"] = {{"counts", s.CountsJson()}, {"failures", failures}, {"figures", FiguresToJson(s.Summary())}};
+  doc["frames"] = s.FramesJson();
+  return doc;
+}
+
+json TimingJson(const SequenceRunResult& sequence, const EstimatorRunResult& estimator,
+                double reference_ms) {
+  auto round3 = [](double v) { return std::isfinite(v) ? json(std::round(v * 1000.0) / 1000.0) : json(nullptr); };
+  std::vector<double> ms = estimator.frame_ms;
+  const double median = MedianMs(ms);
+  double mean = 0;
+  for (double v : ms) mean += v;
+  mean = ms.empty() ? std::nan("") : mean / static_cast<double>(ms.size());
+  std::sort(ms.begin(), ms.end());
+  const double p90 = ms.empty() ? std::nan("") : ms[std::min(ms.size() - 1, static_cast<std::size_t>(std::ceil(0.9 * ms.size())) - 1)];
+  json per_frame = json::array();
+  for (double v : estimator.frame_ms) per_frame.push_back(round3(v));
+  return json{{"scenario", sequence.scenario},
+              {"estimator", estimator.name},
+              {"frames", estimator.frame_ms.size()},
+              {"median_ms", round3(median)},
+              {"mean_ms", round3(mean)},
+              {"p90_ms", round3(p90)},
+              {"frames_per_second", round3(median > 0 ? 1000.0 / median : std::nan(""))},
+              {"relative_cost", round3(median / reference_ms)},
+              {"per_frame_ms", per_frame}};
+}
+
+}  // namespace posebench::bench

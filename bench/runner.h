@@ -1,0 +1,94 @@
+// The runner: frames in (rendered live or read back from a sequence folder), every estimator
+// on every frame, scored against the truth and timed. Rendering and estimation overlap on two
+// threads (one producer, one consumer); frames are processed in order, so the figures do not
+// depend on the timing.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "bench/registry.h"
+#include "bench/scoring.h"
+#include "sim/sequence/sequence_reader.h"
+#include "sim/world.h"
+
+namespace posebench::bench {
+
+/// Where frames come from. Read() fills cameras (observation and, where known, the exact
+/// render) and people (the truth) of frame `index`, reusing the frame's buffers.
+class FrameSource {
+ public:
+  virtual ~FrameSource() = default;
+  virtual const std::string& ScenarioName() const = 0;
+  virtual std::string ScenarioFile() const = 0;
+  virtual int NumFrames() const = 0;
+  virtual double Fps() const = 0;
+  /// "rendered" or "sequence DIR": recorded in results.
+  virtual std::string Origin() const = 0;
+  virtual std::string RendererDescription() const = 0;
+  virtual bool Read(int index, sim::WorldFrame* frame, std::string* error) = 0;
+};
+
+/// A live World (renders each frame). Takes ownership.
+std::unique_ptr<FrameSource> MakeWorldSource(std::unique_ptr<sim::World> world);
+/// A sequence folder read back (posebench render output: it must have ground truth).
+std::unique_ptr<FrameSource> MakeSequenceSource(std::unique_ptr<sim::SequenceReader> reader);
+
+struct EstimatorSpec {
+  const EstimatorInfo* info = nullptr;
+  OptionSettings settings;
+};
+
+struct RunSequenceOptions {
+  ScoringOptions scoring;
+  /// Called on the estimating thread after each frame with the number of frames done.
+  std::function<void(int)> progress;
+};
+
+struct EstimatorRunResult {
+  std::string name;
+  std::string paper;
+  std::vector<std::pair<std::string, std::string>> options;  ///< as the estimator ran
+  common::Inputs needs = 0;
+  common::Outputs gives = 0;
+  /// Not run: the sequence lacks an input the estimator needs (e.g. depth on a fish-eye
+  /// scenario); skip_reason says which.
+  bool skipped = false;
+  std::string skip_reason;
+  std::unique_ptr<SequenceScorer> scorer;
+  std::vector<double> frame_ms;  ///< Process() time per frame, milliseconds
+};
+
+struct SequenceRunResult {
+  std::string scenario, scenario_file, origin, renderer;
+  int frames = 0;
+  double fps = 0;
+  std::string observation_hash;   ///< SHA-256 of what the estimators saw
+  std::vector<double> source_ms;  ///< render (or read) time per frame, milliseconds
+  double wall_s = 0;              ///< the whole sequence, overlapped
+  std::vector<EstimatorRunResult> estimators;
+};
+
+/// Runs the estimators over every frame of the source. Fails (false, message) only when the
+/// source fails or an estimator cannot be built; per-frame estimator failures are counted.
+bool RunSequence(FrameSource& source, const std::vector<EstimatorSpec>& estimators,
+                 const RunSequenceOptions& options, SequenceRunResult* out, std::string* error);
+
+/// The results document of one estimator on one sequence (deterministic: no timing).
+nlohmann::json ResultsJson(const std::string& suite, const SequenceRunResult& sequence,
+                           const EstimatorRunResult& estimator);
+
+/// Timing of one estimator on one sequence: median / mean / p90 ms, frames/s and the cost
+/// relative to the reference workload.
+nlohmann::json TimingJson(const SequenceRunResult& sequence, const EstimatorRunResult& estimator,
+                          double reference_ms);
+
+/// Names of inputs / outputs as a JSON list.
+nlohmann::json InputsJson(common::Inputs inputs);
+nlohmann::json OutputsJson(common::Outputs outputs);
+
+}  // namespace posebench::bench

@@ -1,0 +1,88 @@
+// Where estimate and ground truth meet (DESIGN.md: "the harness is the only place"): a scorer
+// collects, frame by frame, one estimator's estimates and the truth of the scored person, and
+// turns them into per-frame figures and the named summary figures of bench/metrics.
+//
+// Scored person: the scenario's first person (person_id 1), seen from the camera the estimate
+// names (Estimate::camera_index; camera 0 for a frame without an estimate). A frame counts as
+// "person present" when that camera sees at least one of the person's pixels. DP is over the
+// frames with the person present; an estimate in a frame without the person is a false
+// detection. Error figures are over frames with an estimate (papers 000, 001, 003, 004).
+// Torso and head yaw are scored only while the person is upright (standing or sitting): the
+// forward direction of a lying body points at the ceiling and its yaw is not defined.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "algorithms/common/estimate.h"
+#include "bench/metrics/angles.h"
+#include "sim/ground_truth.h"
+
+namespace posebench::bench {
+
+/// A summary figure. Every figure that a regression check holds has a direction.
+struct Figure {
+  std::string name;  ///< "OUTPUT.figure_unit", e.g. "torso_yaw.mean_error_deg"
+  double value = 0;  ///< NaN when there was nothing to compute it over
+  std::string unit;  ///< "deg", "m", "%", "fraction"
+  bool lower_is_better = true;
+};
+
+struct ScoringOptions {
+  /// Paper 002's head-pose success threshold (bench/metrics/head_pose.h), degrees.
+  double head_success_threshold_deg = 10.0;
+  /// mAP / PCK threshold of paper 001, metres.
+  double joint_threshold_m = 0.1;
+  bool IsValid(std::string* error) const;
+};
+
+class SequenceScorer {
+ public:
+  SequenceScorer(common::Outputs outputs, const ScoringOptions& options = {});
+  /// One frame, in order. estimate is nullopt when the estimator gave nothing; an invalid
+  /// estimate counts the same, with its reason. people is the frame's truth (scenario order).
+  void Add(int frame_index, const std::optional<common::Estimate>& estimate,
+           const std::vector<sim::PersonTruth>& people);
+
+  int frames() const { return static_cast<int>(frames_.size()); }
+  /// Named summary figures, in a fixed order.
+  std::vector<Figure> Summary() const;
+  /// Why frames had no valid estimate: reason -> count (reasons sorted).
+  std::map<std::string, int> Failures() const;
+  /// Counts: frames, frames with the person present, with a valid estimate, false detections.
+  nlohmann::json CountsJson() const;
+  /// Per-frame figures: one object per frame (estimate, truth and error of each output).
+  nlohmann::json FramesJson() const;
+
+ private:
+  struct Frame {
+    int index = 0;
+    bool present = false;
+    bool valid = false;
+    std::string reason;
+    int camera = 0;
+    std::optional<double> torso_yaw_rad, head_yaw_rad;
+    double torso_truth_rad = 0, head_truth_rad = 0;
+    std::optional<Eigen::Vector3d> floor_m;
+    Eigen::Vector3d floor_truth_m = Eigen::Vector3d::Zero();
+    std::optional<common::Posture> posture;
+    common::Posture posture_truth = common::Posture::kStanding;
+    std::optional<std::array<Eigen::Vector3d, common::kNumJoints>> joints_m;
+    std::array<Eigen::Vector3d, common::kNumJoints> joints_truth_m{};
+    std::array<bool, common::kNumJoints> joint_visible{};
+    std::optional<metrics::ArticulatedAngles> dof_rad;
+    metrics::ArticulatedAngles dof_truth_rad{};
+  };
+  common::Outputs outputs_;
+  ScoringOptions options_;
+  std::vector<Frame> frames_;
+};
+
+/// Summary figures as a JSON object: name -> {value, unit, better: "lower"|"higher"}.
+nlohmann::json FiguresToJson(const std::vector<Figure>& figures);
+
+}  // namespace posebench::bench

@@ -1,0 +1,262 @@
+#include "bench/estimate_json.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "algorithms/common/rotation.h"
+
+namespace posebench::bench {
+namespace {
+
+namespace fs = std::filesystem;
+using common::Output;
+
+fs::path TempDir(const std::string& name) {
+  const fs::path d =
+      fs::temp_directory_path() / ("posebench_est_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string ReadText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+common::Estimate FullEstimate(double k) {
+  common::Estimate e;
+  e.valid = true;
+  e.reason = "ok";
+  e.camera_index = 1;
+  e.torso_yaw_rad = 0.3 * k;
+  e.head_yaw_rad = -2.9;
+  std::array<Eigen::Vector3d, common::kNumJoints> joints;
+  for (int j = 0; j < common::kNumJoints; ++j)
+    joints[j] = Eigen::Vector3d(0.01 * j, 1.0 + 0.0301 * j * k, -0.5);
+  e.joints_world_m = joints;
+  std::array<double, common::kNumArticulatedDof> dof;
+  for (int d = 0; d < common::kNumArticulatedDof; ++d) dof[d] = 0.0123 * d - 0.1;
+  e.dof_rad = dof;
+  e.floor_position_world_m = Eigen::Vector3d(1.25, 0.0, -0.75);
+  e.posture = common::Posture::kSitting;
+  e.blobs.push_back({3, 0, 10.5, 20.0, 30.25, 60.0, true});
+  e.blobs.push_back({4, 1, 0.0, 1.0, 2.0, 3.0, false});
+  return e;
+}
+
+constexpr common::Outputs kAll = Output::kTorsoYaw | Output::kHeadYaw | Output::kJoints |
+                                 Output::kJointAngles | Output::kFloorPosition | Output::kPosture |
+                                 Output::kBlobs;
+
+TEST(EstimateJsonTest, FileRoundTripsWithinTheRounding) {
+  const fs::path dir = TempDir("roundtrip");
+  EstimatesFile file;
+  file.estimator = "my_method";
+  file.outputs = kAll;
+  file.frames.resize(4);
+  file.frames[0] = FullEstimate(1.0);
+  file.frames[2] = FullEstimate(-2.0);
+  file.frames[3] = common::Estimate{};
+  file.frames[3]->reason = "no person found";
+  std::string error;
+  ASSERT_TRUE(WriteEstimatesFile((dir / "est.jsonl").string(), file, &error)) << error;
+  EXPECT_FALSE(fs::exists((dir / "est.jsonl").string() + ".tmp-" + std::to_string(::getpid())));
+
+  EstimatesFile read;
+  ASSERT_TRUE(ReadEstimatesFile((dir / "est.jsonl").string(), 4, &read, &error)) << error;
+  EXPECT_EQ(read.estimator, "my_method");
+  EXPECT_EQ(read.outputs, kAll);
+  ASSERT_EQ(read.frames.size(), 4u);
+  EXPECT_FALSE(read.frames[1]);
+  ASSERT_TRUE(read.frames[3]);
+  EXPECT_FALSE(read.frames[3]->valid);
+  EXPECT_EQ(read.frames[3]->reason, "no person found");
+  const double rad_tol = common::DegToRad(1e-6);
+  for (int f : {0, 2}) {
+    const common::Estimate& a = *file.frames[f];
+    const common::Estimate& b = *read.frames[f];
+    EXPECT_TRUE(b.valid);
+    EXPECT_EQ(b.reason, a.reason);
+    EXPECT_EQ(b.camera_index, a.camera_index);
+    EXPECT_NEAR(*b.torso_yaw_rad, *a.torso_yaw_rad, rad_tol);
+    EXPECT_NEAR(*b.head_yaw_rad, *a.head_yaw_rad, rad_tol);
+    for (int j = 0; j < common::kNumJoints; ++j) {
+      EXPECT_LE(((*a.joints_world_m)[j] - (*b.joints_world_m)[j]).cwiseAbs().maxCoeff(), 1e-6);
+    }
+    for (int d = 0; d < common::kNumArticulatedDof; ++d)
+      EXPECT_NEAR((*a.dof_rad)[d], (*b.dof_rad)[d], rad_tol);
+    EXPECT_NEAR(b.floor_position_world_m->x(), 1.25, 1e-12);
+    EXPECT_NEAR(b.floor_position_world_m->z(), -0.75, 1e-12);
+    EXPECT_EQ(*b.posture, common::Posture::kSitting);
+    ASSERT_EQ(b.blobs.size(), 2u);
+    EXPECT_EQ(b.blobs[1].track_id, 4);
+    EXPECT_EQ(b.blobs[1].camera_index, 1);
+    EXPECT_FALSE(b.blobs[1].is_person);
+    EXPECT_EQ(b.blobs[0].width_px, 30.25);
+  }
+  // Writing what was read gives the same bytes: the format is stable.
+  const std::string first = ReadText(dir / "est.jsonl");
+  ASSERT_TRUE(WriteEstimatesFile((dir / "again.jsonl").string(), read, &error)) << error;
+  EXPECT_EQ(ReadText(dir / "again.jsonl"), first);
+  EXPECT_EQ(
+      first.substr(0, first.find('\n')),
+      R"({"schema":"posebench.estimates/1","estimator":"my_method","outputs":["torso_yaw","head_yaw",)"
+      R"("joints","joint_angles","floor_position","posture","blobs"]})");
+  EXPECT_NE(
+      first.find(R"({"frame":0,"valid":true,"reason":"ok","camera":1,"torso_yaw_deg":17.188734,)"),
+      std::string::npos)
+      << first;
+  fs::remove_all(dir);
+}
+
+TEST(EstimateJsonTest, MinimalLinesAndDefaults) {
+  const fs::path dir = TempDir("minimal");
+  std::ofstream(dir / "est.jsonl")
+      << R"({"schema":"posebench.estimates/1","estimator":"m","outputs":["torso_yaw"]})"
+      << "\n\n"
+      << R"({"frame":1,"torso_yaw_deg":270})"
+      << "\r\n"
+      << R"({"frame":5})"
+      << "\n";
+  EstimatesFile read;
+  std::string error;
+  ASSERT_TRUE(ReadEstimatesFile((dir / "est.jsonl").string(), 6, &read, &error)) << error;
+  ASSERT_TRUE(read.frames[1]);
+  EXPECT_TRUE(read.frames[1]->valid);  // a line is an estimate unless it says otherwise
+  EXPECT_EQ(read.frames[1]->camera_index, 0);
+  EXPECT_NEAR(*read.frames[1]->torso_yaw_rad, common::DegToRad(-90.0), 1e-12);  // wrapped
+  EXPECT_FALSE(read.frames[5]->torso_yaw_rad);
+  // Without a frame count, the frames end at the last one given.
+  ASSERT_TRUE(ReadEstimatesFile((dir / "est.jsonl").string(), -1, &read, &error)) << error;
+  EXPECT_EQ(read.frames.size(), 6u);
+  fs::remove_all(dir);
+}
+
+struct BadCase {
+  const char* header;  // nullptr = the default header
+  std::vector<const char*> lines;
+  const char* expected;  // after "PATH:"
+};
+
+TEST(EstimateJsonTest, MalformedFilesNameFileLineAndKey) {
+  const fs::path dir = TempDir("malformed");
+  const std::string path = (dir / "est.jsonl").string();
+  const char* header =
+      R"({"schema":"posebench.estimates/1","estimator":"m","outputs":["torso_yaw","joints","joint_angles","posture","blobs"]})";
+  const std::vector<BadCase> cases = {
+      {nullptr,
+       {R"({"frame":0,"torso_yaw_deg":"abc"})"},
+       R"(2: torso_yaw_deg: expected a number, got "abc")"},
+      {nullptr,
+       {R"({"frame":0,"torso_yaw":1})"},
+       "2: torso_yaw: unknown key (expected one of: frame, valid,"},
+      {nullptr,
+       {R"({"frame":0,"head_yaw_deg":1})"},
+       R"(2: head_yaw_deg: "head_yaw" is not among the header's outputs)"},
+      {nullptr, {R"({"torso_yaw_deg":1})"}, "2: frame: missing"},
+      {nullptr, {R"({"frame":1.5})"}, "2: frame: expected an integer, got 1.5"},
+      {nullptr, {R"({"frame":4})"}, "2: frame: expected 0 to 3 (the sequence has 4 frames), got 4"},
+      {nullptr,
+       {R"({"frame":2})", R"({"frame":2})"},
+       "3: frame: expected a frame after 2 (frames in increasing order"},
+      {nullptr, {R"({"frame":0,"valid":"yes"})"}, R"(2: valid: expected true or false, got "yes")"},
+      {nullptr, {R"({"frame":0,"camera":-1})"}, "2: camera: expected a camera index >= 0, got -1"},
+      {nullptr,
+       {R"({"frame":0,"joints_world_m":{"humanoid_root":[0,1,0]}})"},
+       R"(2: joints_world_m: missing "sacroiliac" (all 17 H-anim joints are required))"},
+      {nullptr,
+       {R"({"frame":0,"joints_world_m":{"l_knee":[0,1]}})"},
+       "2: joints_world_m.l_knee: expected an array of 3 numbers, got [0,1]"},
+      {nullptr,
+       {R"({"frame":0,"joints_world_m":{"l_toe":[0,1,2]}})"},
+       "2: joints_world_m.l_toe: unknown name (expected the H-anim joints: humanoid_root,"},
+      {nullptr,
+       {R"({"frame":0,"dof_deg":{"vl5_flexion":3}})"},
+       "2: dof_deg.vl5_flexion: unknown name (expected the articulated DOF: l_shoulder_flexion,"},
+      {nullptr,
+       {R"({"frame":0,"posture":"crouching"})"},
+       R"(2: posture: expected "standing", "sitting" or "lying", got "crouching")"},
+      {nullptr, {R"({"frame":0,"blobs":[{"track_id":1}]})"}, "2: blobs[0].box_px: missing"},
+      {nullptr,
+       {R"({"frame":0,"blobs":[{"track_id":1,"box_px":[0,0,-1,2]}]})"},
+       "2: blobs[0].box_px: expected [x, y, width, height] with width and height >= 0"},
+      {nullptr,
+       {R"({"frame":0,"blobs":[{"track_id":1,"box_px":[0,0,1,2],"colour":1}]})"},
+       "2: blobs[0].colour: unknown key"},
+      {nullptr, {R"({"frame":0,)"}, "2: not valid JSON: "},
+      {nullptr, {R"([1,2])"}, "2: line: expected an object, got [1,2]"},
+      {R"({"schema":"posebench.estimates/2","estimator":"m","outputs":["torso_yaw"]})",
+       {},
+       R"(1: schema: expected "posebench.estimates/1", got "posebench.estimates/2")"},
+      {R"({"schema":"posebench.estimates/1","estimator":"m","outputs":["torso"]})",
+       {},
+       R"(1: outputs[0]: expected one of torso_yaw, head_yaw,)"},
+      {R"({"schema":"posebench.estimates/1","estimator":"m","outputs":["posture","posture"]})",
+       {},
+       R"(1: outputs[1]: expected each output once)"},
+      {R"({"schema":"posebench.estimates/1","estimator":"m","outputs":[]})",
+       {},
+       "1: outputs: expected a non-empty array"},
+      {R"({"schema":"posebench.estimates/1","estimator":"my method","outputs":["posture"]})",
+       {},
+       "1: estimator: expected a name of letters"},
+      {R"({"schema":"posebench.estimates/1","outputs":["posture"]})", {}, "1: estimator: missing"},
+      {R"({"schema":"posebench.estimates/1","estimator":"m","outputs":["posture"],"version":2})",
+       {},
+       "1: version: unknown key"},
+      {R"({"frame":0})", {}, "1: expected the header line first"},
+  };
+  for (const BadCase& c : cases) {
+    {
+      std::ofstream out(path, std::ios::trunc);
+      out << (c.header ? c.header : header) << "\n";
+      for (const char* l : c.lines) out << l << "\n";
+    }
+    EstimatesFile read;
+    std::string error;
+    EXPECT_FALSE(ReadEstimatesFile(path, 4, &read, &error)) << c.expected;
+    EXPECT_EQ(error.rfind(path + ":" + c.expected, 0), 0u)
+        << "expected: " << path << ":" << c.expected << "\n     got: " << error;
+  }
+  std::ofstream(path, std::ios::trunc) << "\n";
+  EstimatesFile read;
+  std::string error;
+  EXPECT_FALSE(ReadEstimatesFile(path, 4, &read, &error));
+  EXPECT_EQ(error.rfind(path + ": empty (expected the header line", 0), 0u) << error;
+  EXPECT_FALSE(ReadEstimatesFile((dir / "missing.jsonl").string(), 4, &read, &error));
+  EXPECT_EQ(error, (dir / "missing.jsonl").string() + ": cannot open");
+  fs::remove_all(dir);
+}
+
+TEST(EstimateJsonTest, WriterRefusesWhatTheReaderWouldRefuse) {
+  const fs::path dir = TempDir("writer");
+  EstimatesFile file;
+  file.estimator = "m";
+  file.outputs = static_cast<common::Outputs>(Output::kTorsoYaw);
+  file.frames.resize(3);
+  file.frames[1] = FullEstimate(1.0);  // has joints, which are not declared
+  std::string error;
+  EXPECT_FALSE(WriteEstimatesFile((dir / "est.jsonl").string(), file, &error));
+  EXPECT_NE(
+      error.find("frame 1: head_yaw_rad is set but \"head_yaw\" is not among the declared outputs"),
+      std::string::npos)
+      << error;
+  EXPECT_FALSE(fs::exists(dir / "est.jsonl"));
+
+  file.frames[1] = common::Estimate{};
+  file.frames[1]->torso_yaw_rad = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(WriteEstimatesFile((dir / "est.jsonl").string(), file, &error));
+  EXPECT_NE(error.find("frame 1: torso_yaw_rad: not a finite number"), std::string::npos) << error;
+  EXPECT_TRUE(fs::is_empty(dir));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace posebench::bench
