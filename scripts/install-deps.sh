@@ -10,6 +10,8 @@ packages=(
   libassimp-dev libtinygltf-dev
   libyaml-cpp-dev nlohmann-json3-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  # reports: Chart.js is inlined into the HTML; headless Chromium checks that it renders
+  libjs-chart.js chromium-headless-shell
 )
 
 missing=()

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Builds posebench and runs the whole test suite. Installs what it needs first, so it works on a
-# fresh Debian 12 machine. This is the README's test command and what .ci/run calls.
+# Builds posebench and runs the whole test suite, then the CI suite (scenarios/ci.yaml) checked
+# against the committed baseline (reports/baseline/ci). Installs what it needs first, so it
+# works on a fresh Debian 12 machine. This is the README's test command and what .ci/run calls.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -9,3 +10,7 @@ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$build_dir" -j"$(nproc)"
 # One test process per core; each test renders with its own GL context.
 ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)"
+# The accuracy and speed regression check: exits 1 when a figure is worse than the baseline
+# allows (tolerances in scenarios/ci.yaml).
+"$build_dir/bench/posebench" run scenarios/ci.yaml --out "$build_dir/runs/ci" --overwrite
+"$build_dir/bench/posebench" check "$build_dir/runs/ci" --baseline reports/baseline/ci
