@@ -1,5 +1,7 @@
 #include "bench/estimate_json.h"
 
+#include "sim/sequence/staged_folder.h"
+
 #include <unistd.h>
 
 #include <cmath>
@@ -472,27 +474,7 @@ bool WriteEstimatesFile(const std::string& path, const EstimatesFile& file, std:
     }
     text += line.dump() + "\n";
   }
-  const fs::path target(path);
-  const fs::path tmp = target.string() + ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    if (out.fail()) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      *error = tmp.string() + ": write failed";
-      return false;
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    *error = "cannot move " + tmp.string() + " to " + path + ": " + ec.message();
-    fs::remove(tmp, ec);
-    return false;
-  }
-  return true;
+  return sim::WriteFileAtomically(path, text, error);
 }
 
 }  // namespace posebench::bench

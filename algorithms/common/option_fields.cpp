@@ -59,6 +59,14 @@ bool SetOptionField(const std::vector<OptionField>& fields, const std::string& n
   return false;
 }
 
+void AppendOptionFields(const std::string& prefix, std::vector<OptionField> nested,
+                        std::vector<OptionField>* fields) {
+  for (OptionField& f : nested) {
+    f.name = prefix + f.name;
+    fields->push_back(std::move(f));
+  }
+}
+
 std::string OptionFieldValue(const OptionField& field) {
   if (auto* d = std::get_if<double*>(&field.value)) return FormatDouble(**d);
   if (auto* i = std::get_if<int*>(&field.value)) return std::to_string(**i);

@@ -32,6 +32,10 @@ bool SetOptionField(const std::vector<OptionField>& fields, const std::string& n
 /// trimmed to the shortest text that reads back the same), so the text is exact and stable.
 std::string OptionFieldValue(const OptionField& field);
 
+/// Appends a nested struct's fields with their names prefixed ("segmenter." + "cell_m").
+void AppendOptionFields(const std::string& prefix, std::vector<OptionField> nested,
+                        std::vector<OptionField>* fields);
+
 /// Formats a double as the shortest "%.*g" text that parses back to the same value.
 std::string FormatDouble(double value);
 

@@ -24,10 +24,7 @@ std::vector<common::OptionField> FloorCentroidEstimator::Options::Fields() {
       {"sitting_max_height_m", "m", "a top lower than this (and not lying) is sitting",
        &sitting_max_height_m},
   };
-  for (common::OptionField& f : segmenter.Fields()) {
-    f.name = "segmenter." + f.name;
-    fields.push_back(std::move(f));
-  }
+  common::AppendOptionFields("segmenter.", segmenter.Fields(), &fields);
   return fields;
 }
 

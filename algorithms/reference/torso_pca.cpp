@@ -32,10 +32,7 @@ std::vector<common::OptionField> TorsoPcaEstimator::Options::Fields() {
       {"band_high", "fraction of top height", "upper edge of the torso band", &band_high},
       {"min_torso_points", "", "fewest torso-band points for an estimate", &min_torso_points},
   };
-  for (common::OptionField& f : segmenter.Fields()) {
-    f.name = "segmenter." + f.name;
-    fields.push_back(std::move(f));
-  }
+  common::AppendOptionFields("segmenter.", segmenter.Fields(), &fields);
   return fields;
 }
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/testing/temp_dir.h"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -126,9 +128,8 @@ TEST(CheckTest, PatternsAreMostSpecificFirst) {
 }
 
 fs::path CopyFixture(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("posebench_check_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::copy(kFixture, d, fs::copy_options::recursive);
+  const fs::path d = testing::MakeTempDir("check_" + name);
+  fs::copy(kFixture, d, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
   return d;
 }
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/testing/temp_dir.h"
+
 #include <filesystem>
 #include <fstream>
 
@@ -16,12 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path TempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("posebench_cli_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path TempDir(const std::string& name) { return testing::MakeTempDir("cli_" + name); }
 
 void WriteFile(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 

@@ -1,6 +1,8 @@
 #include "bench/estimate_json.h"
 
 #include <gtest/gtest.h>
+
+#include "tests/testing/temp_dir.h"
 #include <unistd.h>
 
 #include <filesystem>
@@ -15,20 +17,9 @@ namespace {
 namespace fs = std::filesystem;
 using common::Output;
 
-fs::path TempDir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("posebench_est_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path TempDir(const std::string& name) { return testing::MakeTempDir("est_" + name); }
 
-std::string ReadText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::ReadText;
 
 common::Estimate FullEstimate(double k) {
   common::Estimate e;

@@ -3,6 +3,8 @@
 // program in any language would), and score the answer with posebench eval.
 #include <gtest/gtest.h>
 
+#include "tests/testing/temp_dir.h"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -20,12 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path TempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("posebench_eval_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path TempDir(const std::string& name) { return testing::MakeTempDir("eval_" + name); }
 
 constexpr const char* kTurn = R"(
 name: turn

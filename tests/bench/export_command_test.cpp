@@ -1,6 +1,8 @@
 #include "bench/export_command.h"
 
 #include <gtest/gtest.h>
+
+#include "tests/testing/temp_dir.h"
 #include <unistd.h>
 
 #include <filesystem>
@@ -32,13 +34,7 @@ cameras:
      position_m: [0, 1.2, 3], look_at_m: [0, 1, 0]}
 )";
 
-fs::path TempDir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("posebench_export_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path TempDir(const std::string& name) { return testing::MakeTempDir("export_" + name); }
 
 TEST(ExportCommandTest, WritesObservationsOnlyWithTheLiveHash) {
   const fs::path dir = TempDir("run");

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/testing/temp_dir.h"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -21,19 +23,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path TempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("posebench_run_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path TempDir(const std::string& name) { return testing::MakeTempDir("run_" + name); }
 
-std::string ReadText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::ReadText;
 
 // A person turning in front of a small depth camera, in an empty room: 6 frames.
 constexpr const char* kTurn = R"(
@@ -203,6 +195,40 @@ TEST(SweepTest, SweepsAnEstimatorOptionOnTwoJobs) {
                             "--out", (dir / "bad").string(), "--quiet"}),
             2);
   EXPECT_FALSE(fs::exists(dir / "bad"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace posebench::bench
+
+namespace posebench::bench {
+namespace {
+
+// DESIGN.md: "an estimator cannot tell the difference" between frames rendered live and read
+// back from a sequence folder. The figures of both runs must be equal, byte for byte.
+TEST(RunCommandTest, ASequenceFolderScoresExactlyLikeTheLiveRender) {
+  const fs::path dir = TempDir("sequence");
+  std::ofstream(dir / "turn.yaml") << kTurn;
+  const std::string scenario = (dir / "turn.yaml").string();
+  ASSERT_EQ(RunCommandLine({"render", scenario, "--out", (dir / "seq").string(), "--quiet", "--no-movie"}), 0);
+  ASSERT_EQ(RunCommandLine({"run", scenario, "--out", (dir / "live").string(), "--quiet"}), 0);
+  ASSERT_EQ(RunCommandLine({"run", (dir / "seq").string(), "--out", (dir / "disk").string(), "--quiet"}), 0);
+  RunFolder live, disk;
+  std::string error;
+  ASSERT_TRUE(ReadRunFolder((dir / "live").string(), &live, &error)) << error;
+  ASSERT_TRUE(ReadRunFolder((dir / "disk").string(), &disk, &error)) << error;
+  ASSERT_EQ(live.results.size(), disk.results.size());
+  for (const auto& [key, doc] : live.results) {
+    const nlohmann::json& other = disk.results.at(key);
+    EXPECT_EQ(doc["frames"], other["frames"]) << key;
+    EXPECT_EQ(doc["summary"], other["summary"]) << key;
+    EXPECT_EQ(doc["sequence"]["observation_hash_sha256"], other["sequence"]["observation_hash_sha256"]) << key;
+    EXPECT_NE(doc["sequence"]["origin"], other["sequence"]["origin"]);
+  }
+  // An export has no truth to score against: run says to use eval.
+  ASSERT_EQ(RunCommandLine({"export", scenario, (dir / "export").string(), "--quiet"}), 0);
+  EXPECT_EQ(RunCommandLine({"run", (dir / "export").string(), "--out", (dir / "x").string(), "--quiet"}), 2);
+  EXPECT_FALSE(fs::exists(dir / "x"));
   fs::remove_all(dir);
 }
 

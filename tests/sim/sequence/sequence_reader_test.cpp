@@ -1,6 +1,8 @@
 #include "sim/sequence/sequence_reader.h"
 
 #include <gtest/gtest.h>
+
+#include "tests/testing/temp_dir.h"
 #include <unistd.h>
 
 #include <cstring>
@@ -51,13 +53,7 @@ cameras:
     look_at_m: [0.0, 1.0, 0.0]
 )";
 
-fs::path TempDir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("posebench_reader_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path TempDir(const std::string& name) { return testing::MakeTempDir("reader_" + name); }
 
 void DeepCopy(const WorldFrame& in, WorldFrame* out) {
   *out = in;
