@@ -20,8 +20,11 @@ class TorsoPcaEstimator final : public common::Estimator {
   struct Options {
     PersonSegmenterOptions segmenter;
     /// Torso band: from band_low to band_high of the person's top height above the floor
-    /// (fractions of the segmented height; chest to below the shoulders).
-    double band_low = 0.55;
+    /// (fractions of the segmented height; chest to below the shoulders). 0.6 from
+    /// `posebench sweep scenarios/ci.yaml --param torso_pca.band_low=0.4:0.7:0.05`: mean error
+    /// 4.1 deg against 10.1 at 0.55, and better on
+    /// every scenario of the default suite too.
+    double band_low = 0.6;
     double band_high = 0.78;
     /// Fewest torso points for an estimate.
     int min_torso_points = 50;

@@ -63,7 +63,7 @@ TEST(RunCommandTest, ResultsAreByteIdenticalAcrossRuns) {
   EXPECT_EQ(r["sequence"]["observation_hash_sha256"].get<std::string>().size(), 64u);
   EXPECT_EQ(r["frames"].size(), 6u);
   EXPECT_TRUE(r["summary"]["figures"].contains("torso_yaw.mean_error_deg"));
-  EXPECT_EQ(r["options"]["band_low"], "0.55");
+  EXPECT_EQ(r["options"]["band_low"], "0.6");
   ASSERT_TRUE(run.timing.is_object());
   EXPECT_EQ(run.timing["runs"].size(), 2u);
   EXPECT_GT(run.timing["machine"]["cores"].get<int>(), 0);
