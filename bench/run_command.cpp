@@ -218,6 +218,7 @@ struct RunPlan {
   std::vector<EstimatorSpec> specs;
   CheckConfig check;
   json avatar_settings = json::object();
+  int max_frames = 0;  ///< --frames (0 = every frame); it changes the figures, so it is recorded
   std::string out_dir;
   bool overwrite = false;
   bool quiet = false;
@@ -305,6 +306,7 @@ int ExecuteRun(const RunPlan& plan) {
                    {"suite", plan.suite_name},
                    {"suite_file", plan.suite_file},
                    {"avatar_settings", plan.avatar_settings},
+                   {"max_frames", plan.max_frames},
                    {"scenarios", index_scenarios},
                    {"estimators", estimators},
                    {"results", results_files},
@@ -439,6 +441,7 @@ int RunRun(const std::vector<std::string>& argv) {
   std::string error;
   sim::WorldOptions world_options;
   if (!ParseWorldOptions(args, &world_options, &error)) return Usage(error, kRunHelp);
+  plan.max_frames = world_options.max_frames;
   Settings settings;
   if (!ParseSettings(args.Options("set"), &settings, &error)) return Fail("run", error, 2);
 
@@ -529,6 +532,15 @@ int RunEval(const std::vector<std::string>& argv) {
   auto file = std::make_shared<EstimatesFile>();
   if (!ReadEstimatesFile(args.positional().front(), frames, file.get(), &error)) return Fail("eval", error, 2);
   if (const auto name = args.Option("name")) file->estimator = *name;
+  for (std::size_t i = 0; i < file->frames.size(); ++i) {
+    const auto& e = file->frames[i];
+    if (e && (e->camera_index < 0 || e->camera_index >= static_cast<int>(scenario.cameras.size()))) {
+      return Fail("eval", args.positional().front() + ": frame " + std::to_string(i) + ": camera " +
+                              std::to_string(e->camera_index) + " does not exist (" + scenario.name + " has " +
+                              std::to_string(scenario.cameras.size()) + ")",
+                  2);
+    }
+  }
   if (file->estimator.empty()) file->estimator = "external";
 
   EstimatorInfo info;
