@@ -112,10 +112,16 @@ bool AllNames(const json& value, const std::string& key, int n, NameOf name_of, 
   return true;
 }
 
+std::string BlobClassList() {
+  return NameList(common::kNumBlobClasses, [](int c) {
+    return common::BlobClassName(static_cast<common::BlobClass>(c));
+  });
+}
+
 bool BlobFromJson(const json& value, const std::string& key, common::TrackedBlob* blob,
                   std::string* error) {
-  if (!sim::JsonCheckObject(value, key, {"track_id", "camera", "box_px", "is_person"},
-                            {"track_id", "box_px"}, error) ||
+  if (!sim::JsonCheckObject(value, key, {"track_id", "camera", "centre_px", "class"},
+                            {"track_id", "centre_px", "class"}, error) ||
       !JsonInt(value["track_id"], JsonKey(key, "track_id"), &blob->track_id, error)) {
     return false;
   }
@@ -124,21 +130,13 @@ bool BlobFromJson(const json& value, const std::string& key, common::TrackedBlob
     if (blob->camera_index < 0)
       return JsonFail(JsonKey(key, "camera"), "a camera index >= 0", value["camera"], error);
   }
-  if (value.contains("is_person") &&
-      !JsonBool(value["is_person"], JsonKey(key, "is_person"), &blob->is_person, error)) {
+  if (!sim::JsonVector<2>(value["centre_px"], JsonKey(key, "centre_px"), &blob->centre_px, error))
     return false;
-  }
-  double box[4];
-  const std::string box_key = JsonKey(key, "box_px");
-  if (!JsonNumbers(value["box_px"], box_key, 4, box, error)) return false;
-  if (box[2] < 0 || box[3] < 0) {
-    return JsonFail(box_key, "[x, y, width, height] with width and height >= 0", value["box_px"],
-                    error);
-  }
-  blob->x_px = box[0];
-  blob->y_px = box[1];
-  blob->width_px = box[2];
-  blob->height_px = box[3];
+  const json& name = value["class"];
+  const auto blob_class =
+      name.is_string() ? common::BlobClassFromName(name.get<std::string>()) : std::nullopt;
+  if (!blob_class) return JsonFail(JsonKey(key, "class"), "one of " + BlobClassList(), name, error);
+  blob->blob_class = *blob_class;
   return true;
 }
 
@@ -272,13 +270,13 @@ bool EstimateToJson(int frame, const common::Estimate& e, common::Outputs output
       ordered_json blob;
       blob["track_id"] = b.track_id;
       blob["camera"] = b.camera_index;
-      ordered_json box = ordered_json::array();
-      for (double c : {b.x_px, b.y_px, b.width_px, b.height_px}) {
-        if (!finite(c, "blobs box", &v)) return false;
-        box.push_back(v);
+      double x = 0.0, y = 0.0;
+      if (!finite(b.centre_px.x(), "blobs centre_px", &x) ||
+          !finite(b.centre_px.y(), "blobs centre_px", &y)) {
+        return false;
       }
-      blob["box_px"] = box;
-      blob["is_person"] = b.is_person;
+      blob["centre_px"] = ordered_json::array({x, y});
+      blob["class"] = common::BlobClassName(b.blob_class);
       blobs.push_back(blob);
     }
     line["blobs"] = blobs;

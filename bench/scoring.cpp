@@ -1,6 +1,7 @@
 #include "bench/scoring.h"
 
 #include <cmath>
+#include <utility>
 
 #include "algorithms/common/rotation.h"
 #include "bench/metrics/floor_posture.h"
@@ -51,8 +52,34 @@ void SequenceScorer::Add(int frame_index, const std::optional<common::Estimate>&
     f.joints_truth_m = p.joints_world_m;
     for (int i = 0; i < common::kNumArticulatedDof; ++i) f.dof_truth_rad[i] = p.pose.dof_rad[i];
   }
+  if (common::Has(outputs_, Output::kBlobs)) {
+    for (const sim::PersonTruth& p : people) {
+      if (f.camera < 0 || f.camera >= static_cast<int>(p.views.size())) continue;
+      const sim::PersonView& v = p.views[static_cast<std::size_t>(f.camera)];
+      const std::pair<common::BlobClass, const cv::Rect*> boxes[] = {
+          {common::BlobClass::kFace, &v.face_box},
+          {common::BlobClass::kLeftHand, &v.left_hand_box},
+          {common::BlobClass::kRightHand, &v.right_hand_box}};
+      for (const auto& [blob_class, box] : boxes) {
+        if (box->empty()) continue;
+        metrics::TrueBlob t;
+        t.id = p.person_id * common::kNumBlobClasses + static_cast<int>(blob_class);
+        t.blob_class = blob_class;
+        t.box_min_px = Eigen::Vector2d(box->x, box->y);
+        t.box_max_px = Eigen::Vector2d(box->x + box->width, box->y + box->height);
+        f.blobs_truth.push_back(t);
+      }
+    }
+  }
   if (valid) {
     const common::Estimate& e = *estimate;
+    if (common::Has(outputs_, Output::kBlobs)) {
+      f.blobs.emplace();
+      for (const common::TrackedBlob& b : e.blobs) {
+        if (b.camera_index != e.camera_index) continue;  // scored against this camera's truth
+        f.blobs->push_back({b.track_id, b.blob_class, b.centre_px});
+      }
+    }
     if (common::Has(outputs_, Output::kTorsoYaw)) f.torso_yaw_rad = e.torso_yaw_rad;
     if (common::Has(outputs_, Output::kHeadYaw)) f.head_yaw_rad = e.head_yaw_rad;
     if (common::Has(outputs_, Output::kFloorPosition)) f.floor_m = e.floor_position_world_m;
@@ -203,6 +230,20 @@ std::vector<Figure> SequenceScorer::Summary() const {
     const auto s = metrics::PostureAccuracy(e, t);
     out.push_back({"posture.accuracy_percent", s.accuracy_percent, "%", false});
   }
+  if (common::Has(outputs_, Output::kBlobs)) {
+    // Over all frames, not only the scored person's: every person's blobs are truth.
+    std::vector<std::optional<std::vector<metrics::EstimatedBlob>>> e;
+    std::vector<std::vector<metrics::TrueBlob>> t;
+    for (const Frame& f : frames_) {
+      e.push_back(f.blobs);
+      t.push_back(f.blobs_truth);
+    }
+    const auto s = metrics::BlobTracking(e, t);
+    out.push_back({"blobs.detection_rate_percent", s.detection_rate_percent, "%", false});
+    out.push_back({"blobs.precision_percent", s.precision_percent, "%", false});
+    out.push_back({"blobs.classification_accuracy_percent", s.classification_accuracy_percent, "%", false});
+    out.push_back({"blobs.identity_switches", static_cast<double>(s.identity_switches), "switches", true});
+  }
   return out;
 }
 
@@ -260,6 +301,10 @@ nlohmann::json SequenceScorer::FramesJson() const {
         sum += metrics::AngleErrorRad((*f.dof_rad)[d], f.dof_truth_rad[d]);
       }
       j["joint_angles_mean_error_deg"] = Deg(sum / common::kNumArticulatedDof);
+    }
+    if (common::Has(outputs_, Output::kBlobs)) {
+      j["blobs_true"] = f.blobs_truth.size();
+      if (f.blobs) j["blobs_matched"] = metrics::MatchBlobs(f.blobs_truth, *f.blobs).size();
     }
     frames.push_back(std::move(j));
   }

@@ -9,6 +9,13 @@
 // detection. Error figures are over frames with an estimate (papers 000, 001, 003, 004).
 // Torso and head yaw are scored only while the person is upright (standing or sitting): the
 // forward direction of a lying body points at the ceiling and its yaw is not defined.
+//
+// Blobs (paper 002, bench/metrics/blobs.h) are the exception to the scored person: the truth
+// is the face, left-hand and right-hand boxes of EVERY person, in the camera the estimate names
+// (empty boxes skipped; true id = person_id * 3 + class), and the estimate is the valid
+// estimate's blobs in that camera (blobs in other cameras are not scored). Blob figures are
+// over all frames: a person out of view simply has no true blobs, and a frame without a valid
+// estimate leaves its true blobs missed.
 #pragma once
 
 #include <map>
@@ -20,6 +27,7 @@
 
 #include "algorithms/common/estimate.h"
 #include "bench/metrics/angles.h"
+#include "bench/metrics/blobs.h"
 #include "sim/ground_truth.h"
 
 namespace posebench::bench {
@@ -76,6 +84,8 @@ class SequenceScorer {
     std::array<bool, common::kNumJoints> joint_visible{};
     std::optional<metrics::ArticulatedAngles> dof_rad;
     metrics::ArticulatedAngles dof_truth_rad{};
+    std::vector<metrics::TrueBlob> blobs_truth;  ///< every person's, in camera
+    std::optional<std::vector<metrics::EstimatedBlob>> blobs;  ///< nullopt without an estimate
   };
   common::Outputs outputs_;
   ScoringOptions options_;

@@ -41,12 +41,23 @@ inline constexpr Output kAllOutputs[] = {Output::kTorsoYaw, Output::kHeadYaw,
                                          Output::kFloorPosition, Output::kPosture,
                                          Output::kBlobs};
 
-/// A tracked person (paper 002's blobs): an identity kept across frames and an image box.
+/// Paper 002's skin-blob classes. "Left" and "right" are the person's own, not the image's.
+enum class BlobClass : std::uint8_t { kFace, kLeftHand, kRightHand };
+inline constexpr int kNumBlobClasses = 3;
+/// Stable names ("face", "left_hand", "right_hand"), used in results files and the protocol.
+const char* BlobClassName(BlobClass blob_class);
+std::optional<BlobClass> BlobClassFromName(const std::string& name);
+
+/// A tracked skin blob (paper 002, section II): a face or hand the estimator follows over time.
+/// The skin tracker reports blob centres (ellipse centres), so a blob is a point, not a box.
 struct TrackedBlob {
-  int track_id = 0;      ///< the estimator's identity, stable while it tracks the person
-  int camera_index = 0;  ///< image the box is in
-  double x_px = 0, y_px = 0, width_px = 0, height_px = 0;  ///< top-left corner and size
-  bool is_person = true;  ///< the estimator's classification of the blob
+  int track_id = 0;      ///< the estimator's identity, stable while it tracks the blob
+  int camera_index = 0;  ///< index into Observation::cameras of the image the centre is in
+  /// The blob's centre in pixels of image camera_index, OpenCV convention (x right, y down,
+  /// (0, 0) the centre of the top-left pixel).
+  Eigen::Vector2d centre_px = Eigen::Vector2d::Zero();
+  /// The class the estimator believes the blob is; a left hand is the person's own left.
+  BlobClass blob_class = BlobClass::kFace;
 };
 
 struct Estimate {

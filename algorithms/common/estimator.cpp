@@ -22,6 +22,23 @@ std::optional<Output> OutputFromName(const std::string& name) {
   return std::nullopt;
 }
 
+const char* BlobClassName(BlobClass blob_class) {
+  switch (blob_class) {
+    case BlobClass::kFace: return "face";
+    case BlobClass::kLeftHand: return "left_hand";
+    case BlobClass::kRightHand: return "right_hand";
+  }
+  return "unknown";
+}
+
+std::optional<BlobClass> BlobClassFromName(const std::string& name) {
+  for (int c = 0; c < kNumBlobClasses; ++c) {
+    const auto blob_class = static_cast<BlobClass>(c);
+    if (name == BlobClassName(blob_class)) return blob_class;
+  }
+  return std::nullopt;
+}
+
 const char* InputName(Input input) {
   switch (input) {
     case Input::kRgb: return "rgb";

@@ -19,18 +19,19 @@
 #pragma once
 
 #include <array>
-#include <cstdint>
 #include <optional>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "algorithms/common/estimate.h"
 #include "bench/metrics/stats.h"
 
 namespace posebench::bench::metrics {
 
-enum class BlobClass : std::uint8_t { kFace, kLeftHand, kRightHand };
-inline constexpr int kNumBlobClasses = 3;
+// One blob vocabulary: the estimators' (algorithms/common/estimate.h).
+using common::BlobClass;
+using common::kNumBlobClasses;
 
 /// A ground-truth skin blob in the image: a person's face or hand, pixels.
 struct TrueBlob {

@@ -37,8 +37,8 @@ common::Estimate FullEstimate(double k) {
   e.dof_rad = dof;
   e.floor_position_world_m = Eigen::Vector3d(1.25, 0.0, -0.75);
   e.posture = common::Posture::kSitting;
-  e.blobs.push_back({3, 0, 10.5, 20.0, 30.25, 60.0, true});
-  e.blobs.push_back({4, 1, 0.0, 1.0, 2.0, 3.0, false});
+  e.blobs.push_back({3, 0, Eigen::Vector2d(10.5, 20.0 * k), common::BlobClass::kFace});
+  e.blobs.push_back({4, 1, Eigen::Vector2d(0.0, 1.25), common::BlobClass::kRightHand});
   return e;
 }
 
@@ -89,8 +89,10 @@ TEST(EstimateJsonTest, FileRoundTripsWithinTheRounding) {
     ASSERT_EQ(b.blobs.size(), 2u);
     EXPECT_EQ(b.blobs[1].track_id, 4);
     EXPECT_EQ(b.blobs[1].camera_index, 1);
-    EXPECT_FALSE(b.blobs[1].is_person);
-    EXPECT_EQ(b.blobs[0].width_px, 30.25);
+    EXPECT_EQ(b.blobs[0].blob_class, common::BlobClass::kFace);
+    EXPECT_EQ(b.blobs[1].blob_class, common::BlobClass::kRightHand);
+    EXPECT_EQ(b.blobs[0].centre_px, a.blobs[0].centre_px);
+    EXPECT_EQ(b.blobs[1].centre_px, Eigen::Vector2d(0.0, 1.25));
   }
   // Writing what was read gives the same bytes: the format is stable.
   const std::string first = ReadText(dir / "est.jsonl");
@@ -127,6 +129,29 @@ TEST(EstimateJsonTest, MinimalLinesAndDefaults) {
   // Without a frame count, the frames end at the last one given.
   ASSERT_TRUE(ReadEstimatesFile((dir / "est.jsonl").string(), -1, &read, &error)) << error;
   EXPECT_EQ(read.frames.size(), 6u);
+  fs::remove_all(dir);
+}
+
+TEST(EstimateJsonTest, BlobsAreCentresWithAClassAndCameraDefaultsToZero) {
+  const fs::path dir = TempDir("blobs");
+  std::ofstream(dir / "est.jsonl")
+      << R"({"schema":"posebench.estimates/1","estimator":"m","outputs":["blobs"]})" << "\n"
+      << R"({"frame":0,"blobs":[{"track_id":7,"centre_px":[12.5,-3],"class":"left_hand"}]})"
+      << "\n";
+  EstimatesFile read;
+  std::string error;
+  ASSERT_TRUE(ReadEstimatesFile((dir / "est.jsonl").string(), 1, &read, &error)) << error;
+  ASSERT_TRUE(read.frames[0]);
+  ASSERT_EQ(read.frames[0]->blobs.size(), 1u);
+  const common::TrackedBlob& b = read.frames[0]->blobs[0];
+  EXPECT_EQ(b.track_id, 7);
+  EXPECT_EQ(b.camera_index, 0);
+  EXPECT_EQ(b.centre_px, Eigen::Vector2d(12.5, -3.0));
+  EXPECT_EQ(b.blob_class, common::BlobClass::kLeftHand);
+  nlohmann::ordered_json line;
+  ASSERT_TRUE(EstimateToJson(0, *read.frames[0], read.outputs, &line, &error)) << error;
+  EXPECT_EQ(line["blobs"].dump(),
+            R"([{"track_id":7,"camera":0,"centre_px":[12.5,-3.0],"class":"left_hand"}])");
   fs::remove_all(dir);
 }
 
@@ -174,12 +199,26 @@ TEST(EstimateJsonTest, MalformedFilesNameFileLineAndKey) {
       {nullptr,
        {R"({"frame":0,"posture":"crouching"})"},
        R"(2: posture: expected "standing", "sitting" or "lying", got "crouching")"},
-      {nullptr, {R"({"frame":0,"blobs":[{"track_id":1}]})"}, "2: blobs[0].box_px: missing"},
       {nullptr,
-       {R"({"frame":0,"blobs":[{"track_id":1,"box_px":[0,0,-1,2]}]})"},
-       "2: blobs[0].box_px: expected [x, y, width, height] with width and height >= 0"},
+       {R"({"frame":0,"blobs":[{"track_id":1,"class":"face"}]})"},
+       "2: blobs[0].centre_px: missing"},
       {nullptr,
-       {R"({"frame":0,"blobs":[{"track_id":1,"box_px":[0,0,1,2],"colour":1}]})"},
+       {R"({"frame":0,"blobs":[{"track_id":1,"centre_px":[3,4]}]})"},
+       "2: blobs[0].class: missing"},
+      {nullptr,
+       {R"({"frame":0,"blobs":[{"centre_px":[3,4],"class":"face"}]})"},
+       "2: blobs[0].track_id: missing"},
+      {nullptr,
+       {R"({"frame":0,"blobs":[{"track_id":1,"centre_px":[3,4],"class":"foot"}]})"},
+       R"(2: blobs[0].class: expected one of face, left_hand, right_hand, got "foot")"},
+      {nullptr,
+       {R"({"frame":0,"blobs":[{"track_id":1,"centre_px":[3],"class":"face"}]})"},
+       "2: blobs[0].centre_px: expected an array of 2 numbers, got [3]"},
+      {nullptr,
+       {R"({"frame":0,"blobs":[{"track_id":1,"centre_px":[3,4],"class":"face","camera":-2}]})"},
+       "2: blobs[0].camera: expected a camera index >= 0, got -2"},
+      {nullptr,
+       {R"({"frame":0,"blobs":[{"track_id":1,"centre_px":[0,0],"class":"face","colour":1}]})"},
        "2: blobs[0].colour: unknown key"},
       {nullptr, {R"({"frame":0,)"}, "2: not valid JSON: "},
       {nullptr, {R"([1,2])"}, "2: line: expected an object, got [1,2]"},

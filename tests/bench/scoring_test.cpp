@@ -134,3 +134,109 @@ TEST(ScoringTest, LyingFramesAreNotScoredForYawAndReasonsGroupByPhrase) {
 
 }  // namespace
 }  // namespace posebench::bench
+
+namespace posebench::bench {
+namespace {
+
+using common::BlobClass;
+
+// A person with the given face and hand boxes in each camera (empty box: not seen there).
+struct ViewBoxes {
+  cv::Rect face, left_hand, right_hand;
+};
+sim::PersonTruth BlobPerson(int person_id, const std::vector<ViewBoxes>& views) {
+  sim::PersonTruth p;
+  p.joints_world_m.fill(Eigen::Vector3d::Zero());
+  p.end_sites_world_m.fill(Eigen::Vector3d::Zero());
+  p.person_id = person_id;
+  for (const ViewBoxes& b : views) {
+    sim::PersonView v;
+    v.joints_camera_m.fill(Eigen::Vector3d::Zero());
+    v.joints_px.fill(Eigen::Vector2d::Zero());
+    v.face_box = b.face;
+    v.left_hand_box = b.left_hand;
+    v.right_hand_box = b.right_hand;
+    v.mask_pixels = b.face.empty() && b.left_hand.empty() && b.right_hand.empty() ? 0 : 500;
+    p.views.push_back(v);
+  }
+  return p;
+}
+
+common::Estimate Blobs(const std::vector<common::TrackedBlob>& blobs, int camera = 0) {
+  common::Estimate e;
+  e.valid = true;
+  e.camera_index = camera;
+  e.blobs = blobs;
+  return e;
+}
+
+// Person 1: face [100, 120] x [50, 70], hands [80, 90] and [130, 140] x [120, 130].
+// Person 2: face [300, 320] x [50, 70], left hand [280, 290] x [120, 130], no right hand.
+const ViewBoxes kPerson1{{100, 50, 20, 20}, {80, 120, 10, 10}, {130, 120, 10, 10}};
+const ViewBoxes kPerson2{{300, 50, 20, 20}, {280, 120, 10, 10}, {}};
+
+TEST(ScoringTest, BlobsOfEveryPersonAreScoredOverAllFrames) {
+  SequenceScorer s(static_cast<common::Outputs>(Output::kBlobs));
+  const std::vector<sim::PersonTruth> both = {BlobPerson(1, {kPerson1}), BlobPerson(2, {kPerson2})};
+  // Frame 0: four matches (one of them classified as the wrong hand), person 2's left hand
+  // missed, one false positive; the blob in camera 1 is not scored against camera 0's truth.
+  s.Add(0,
+        Blobs({{1, 0, {110, 60}, BlobClass::kFace},
+               {2, 0, {85, 125}, BlobClass::kLeftHand},
+               {3, 0, {135, 125}, BlobClass::kLeftHand},
+               {4, 0, {310, 60}, BlobClass::kFace},
+               {5, 0, {500, 500}, BlobClass::kFace},
+               {6, 1, {285, 125}, BlobClass::kLeftHand}}),
+        both);
+  // Frame 1: no estimate, all five true blobs missed.
+  s.Add(1, std::nullopt, both);
+  // Frame 2: person 1 out of view (no true blobs); person 2's face is now track 9 (an
+  // identity switch) and its left hand is found.
+  const std::vector<sim::PersonTruth> second_only = {BlobPerson(1, {ViewBoxes{}}),
+                                                     BlobPerson(2, {kPerson2})};
+  s.Add(2,
+        Blobs({{9, 0, {310, 60}, BlobClass::kFace}, {6, 0, {285, 125}, BlobClass::kLeftHand}}),
+        second_only);
+  const auto f = s.Summary();
+  EXPECT_DOUBLE_EQ(FigureValue(f, "blobs.detection_rate_percent"), 50.0);  // 6 of 5 + 5 + 2
+  EXPECT_NEAR(FigureValue(f, "blobs.precision_percent"), 600.0 / 7.0, 1e-9);  // 6 of 5 + 2
+  EXPECT_NEAR(FigureValue(f, "blobs.classification_accuracy_percent"), 500.0 / 6.0, 1e-9);
+  EXPECT_DOUBLE_EQ(FigureValue(f, "blobs.identity_switches"), 1.0);
+  const auto json = FiguresToJson(f);
+  EXPECT_EQ(json["blobs.detection_rate_percent"]["better"], "higher");
+  EXPECT_EQ(json["blobs.identity_switches"]["better"], "lower");
+  EXPECT_EQ(json["blobs.identity_switches"]["unit"], "switches");
+  const auto frames = s.FramesJson();
+  ASSERT_EQ(frames.size(), 3u);
+  EXPECT_EQ(frames[0]["blobs_true"], 5);
+  EXPECT_EQ(frames[0]["blobs_matched"], 4);
+  EXPECT_EQ(frames[1]["blobs_true"], 5);
+  EXPECT_FALSE(frames[1].contains("blobs_matched"));  // no estimate
+  EXPECT_EQ(frames[2]["blobs_true"], 2);
+  EXPECT_EQ(frames[2]["blobs_matched"], 2);
+}
+
+TEST(ScoringTest, BlobsAreScoredInTheCameraTheEstimateNames) {
+  SequenceScorer s(static_cast<common::Outputs>(Output::kBlobs));
+  // Camera 1 sees only person 1's face, at [0, 10] x [0, 10].
+  const std::vector<sim::PersonTruth> people = {
+      BlobPerson(1, {kPerson1, ViewBoxes{{0, 0, 10, 10}, {}, {}}})};
+  // The camera-0 blob would match camera 0's truth, but the estimate is about camera 1.
+  s.Add(0,
+        Blobs({{1, 1, {5, 5}, BlobClass::kFace}, {2, 0, {110, 60}, BlobClass::kFace}},
+              /*camera=*/1),
+        people);
+  const auto f = s.Summary();
+  EXPECT_DOUBLE_EQ(FigureValue(f, "blobs.detection_rate_percent"), 100.0);
+  EXPECT_DOUBLE_EQ(FigureValue(f, "blobs.precision_percent"), 100.0);
+  EXPECT_DOUBLE_EQ(FigureValue(f, "blobs.identity_switches"), 0.0);
+  EXPECT_EQ(s.FramesJson()[0]["blobs_true"], 1);
+  // Without blobs declared there are no blob figures.
+  SequenceScorer yaw_only(static_cast<common::Outputs>(Output::kTorsoYaw));
+  yaw_only.Add(0, Blobs({{1, 1, {5, 5}, BlobClass::kFace}}, 1), people);
+  for (const Figure& fig : yaw_only.Summary()) EXPECT_NE(fig.name.rfind("blobs.", 0), 0u);
+  EXPECT_FALSE(yaw_only.FramesJson()[0].contains("blobs_true"));
+}
+
+}  // namespace
+}  // namespace posebench::bench
