@@ -3,7 +3,10 @@
 // a workload measured in the same run (issue 3, section 4).
 #pragma once
 
+#include <vector>
+
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
 
 namespace posebench::bench {
 
@@ -12,8 +15,23 @@ namespace posebench::bench {
 nlohmann::json MachineDescription();
 
 /// A fixed, deterministic piece of per-frame work of the kind estimators do (back-projecting a
-/// 640x480 depth image, accumulating second moments, a 5x5 median filter), timed `repetitions`
-/// times on the calling thread. Returns the median in milliseconds.
+/// 320x240 depth image, accumulating second moments, a 3x3 median filter; about 0.7 ms here).
+/// The runner times it on the estimating thread between frames, under the same load as the
+/// estimators, so that an estimator's cost relative to it is comparable across runs and
+/// machines. It is short on purpose: a long task is preempted more often than a short one on a
+/// loaded machine, which would skew the ratio.
+class ReferenceWorkload {
+ public:
+  ReferenceWorkload();
+  /// Runs the work once on the calling thread; milliseconds.
+  double RunOnceMs();
+
+ private:
+  cv::Mat depth_, gray_, filtered_;
+  double sink_ = 0;
+};
+
+/// The workload timed `repetitions` times on the calling thread; the median in milliseconds.
 double ReferenceWorkloadMs(int repetitions);
 
 /// Median of a list of times (NaN when empty).

@@ -261,7 +261,14 @@ int ExecuteRun(const RunPlan& plan) {
                 1);
   }
   const double reference_after_ms = ReferenceWorkloadMs(21);
-  const double reference_ms = 0.5 * (reference_before_ms + reference_after_ms);
+  // Speed is judged against the reference workload timed on the estimating thread during the
+  // run (same load as the estimators); the idle figures before and after are for the record.
+  std::vector<double> all_reference_ms;
+  for (const SequenceRunResult& r : runs) {
+    all_reference_ms.insert(all_reference_ms.end(), r.reference_ms.begin(), r.reference_ms.end());
+  }
+  const double reference_ms = all_reference_ms.empty() ? 0.5 * (reference_before_ms + reference_after_ms)
+                                                       : MedianMs(all_reference_ms);
   auto round3 = [](double v) { return std::round(v * 1000.0) / 1000.0; };
 
   json index_scenarios = json::array(), results_files = json::array(), skipped = json::array();
@@ -284,11 +291,12 @@ int ExecuteRun(const RunPlan& plan) {
         return Fail(cmd, error, 1);
       }
       results_files.push_back(rel);
-      timing_runs.push_back(TimingJson(r, e, reference_ms));
+      timing_runs.push_back(TimingJson(r, e, r.reference_ms.empty() ? reference_ms : MedianMs(r.reference_ms)));
     }
     timing_sequences.push_back(json{{"scenario", r.scenario},
                                     {"frames", r.frames},
                                     {"render_median_ms", round3(MedianMs(r.source_ms))},
+                                    {"reference_workload_ms", round3(r.reference_ms.empty() ? reference_ms : MedianMs(r.reference_ms))},
                                     {"wall_s", round3(r.wall_s)},
                                     {"overlapped_frames_per_second", round3(r.frames / std::max(r.wall_s, 1e-9))}});
   }
@@ -316,7 +324,7 @@ int ExecuteRun(const RunPlan& plan) {
                     {"machine", MachineDescription()},
                     {"threads", "frames rendered (or read) on one thread, estimators run on another"},
                     {"reference_workload_ms", round3(reference_ms)},
-                    {"reference_workload_ms_before_after", json::array({round3(reference_before_ms), round3(reference_after_ms)})},
+                    {"reference_workload_idle_ms_before_after", json::array({round3(reference_before_ms), round3(reference_after_ms)})},
                     {"runs", timing_runs},
                     {"sequences", timing_sequences}};
   if (!sim::WriteFileAtomically((root / "run.json").string(), DumpJson(index), &error) ||

@@ -123,6 +123,7 @@ bool RunSequence(FrameSource& source, const std::vector<EstimatorSpec>& specs,
   // Estimate on a second thread while this one renders the next frame.
   std::thread consumer([&] {
     common::Observation observation;
+    ReferenceWorkload reference;
     int done = 0;
     while (Slot* slot = handoff.AcquireReady()) {
       const sim::WorldFrame& frame = slot->frame;
@@ -148,6 +149,9 @@ bool RunSequence(FrameSource& source, const std::vector<EstimatorSpec>& specs,
       }
       handoff.Release(slot);
       ++done;
+      if (options.reference_every_n_frames > 0 && done % options.reference_every_n_frames == 0) {
+        result.reference_ms.push_back(reference.RunOnceMs());
+      }
       if (options.progress) options.progress(done);
     }
   });

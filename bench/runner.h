@@ -47,6 +47,10 @@ struct RunSequenceOptions {
   ScoringOptions scoring;
   /// Called on the estimating thread after each frame with the number of frames done.
   std::function<void(int)> progress;
+  /// Time the reference workload (bench/machine.h) on the estimating thread after every n-th
+  /// frame, under the same load as the estimators; 0 = never. The estimating thread waits for
+  /// the renderer most of the time, so this does not slow the run.
+  int reference_every_n_frames = 1;
 };
 
 struct EstimatorRunResult {
@@ -69,6 +73,8 @@ struct SequenceRunResult {
   double fps = 0;
   std::string observation_hash;   ///< SHA-256 of what the estimators saw
   std::vector<double> source_ms;  ///< render (or read) time per frame, milliseconds
+  /// The reference workload's times on the estimating thread during the run, milliseconds.
+  std::vector<double> reference_ms;
   double wall_s = 0;              ///< the whole sequence, overlapped
   std::vector<EstimatorRunResult> estimators;
 };
@@ -83,7 +89,7 @@ nlohmann::json ResultsJson(const std::string& suite, const SequenceRunResult& se
                            const EstimatorRunResult& estimator);
 
 /// Timing of one estimator on one sequence: median / mean / p90 ms, frames/s and the cost
-/// relative to the reference workload.
+/// relative to the reference workload (reference_ms: its median during the same run).
 nlohmann::json TimingJson(const SequenceRunResult& sequence, const EstimatorRunResult& estimator,
                           double reference_ms);
 
