@@ -1,16 +1,11 @@
 #include "bench/commands.h"
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
 
-#include <thread>
 
 #include "bench/args.h"
 #include "bench/export_command.h"
-#include "bench/handoff.h"
-#include "bench/progress.h"
 #include "bench/render_command.h"
 #include "bench/registry.h"
 #include "bench/report/report_command.h"
@@ -142,37 +137,8 @@ int Render(const std::vector<std::string>& argv) {
   if (const auto s = args.Option("movie-size")) {
     if (!ParseSize(*s, &wo.movie_size)) return Usage("--movie-size expects WxH, got '" + *s + "'", kRenderHelp);
   }
-  const std::string& input = args.positional().front();
-  if (!fs::exists(input)) {
-    std::fprintf(stderr, "posebench render: %s: no such file\n", input.c_str());
-    return 2;
-  }
-  if (!sim::IsSuiteFile(input)) {
-    return RenderScenarioToSequence("render", input, *out, !args.Flag("quiet"), world_options, wo);
-  }
-
-  sim::Suite suite;
-  std::string error;
-  if (!sim::LoadSuite(input, &suite, &error)) {
-    std::fprintf(stderr, "posebench render: %s\n", error.c_str());
-    return 2;
-  }
-  // Check every scenario before rendering any, so a typo in the last one fails in a second.
-  for (const auto& path : suite.scenario_paths) {
-    sim::Scenario s;
-    if (!sim::LoadScenario(path, &s, &error)) {
-      std::fprintf(stderr, "posebench render: %s\n", error.c_str());
-      return 2;
-    }
-  }
-  for (const auto& path : suite.scenario_paths) {
-    sim::Scenario s;
-    sim::LoadScenario(path, &s, &error);
-    const int rc = RenderScenarioToSequence("render", path, (fs::path(*out) / s.name).string(),
-                                            !args.Flag("quiet"), world_options, wo);
-    if (rc != 0) return rc;
-  }
-  return 0;
+  return RenderScenarioOrSuite("render", args.positional().front(), *out, !args.Flag("quiet"),
+                               world_options, wo);
 }
 
 int ExportAvatar(const std::vector<std::string>& argv) {

@@ -72,11 +72,5 @@ double ReferenceWorkload::RunOnceMs() {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-double ReferenceWorkloadMs(int repetitions) {
-  ReferenceWorkload work;
-  std::vector<double> times;
-  for (int rep = 0; rep < repetitions; ++rep) times.push_back(work.RunOnceMs());
-  return MedianMs(times);
-}
 
 }  // namespace posebench::bench

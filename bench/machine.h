@@ -31,9 +31,6 @@ class ReferenceWorkload {
   double sink_ = 0;
 };
 
-/// The workload timed `repetitions` times on the calling thread; the median in milliseconds.
-double ReferenceWorkloadMs(int repetitions);
-
 /// Median of a list of times (NaN when empty).
 double MedianMs(std::vector<double> ms);
 

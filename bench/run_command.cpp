@@ -230,12 +230,12 @@ struct RunPlan {
 
 int ExecuteRun(const RunPlan& plan) {
   const char* cmd = plan.command.c_str();
+  if (plan.sources.empty()) return Fail(cmd, "no sequences to run", 2);
   std::string error;
   auto folder = sim::StagedFolder::Open(plan.out_dir, plan.overwrite, &error);
   if (!folder) return Fail(cmd, error, 2);
   const fs::path root(folder->staging_path());
 
-  const double reference_before_ms = ReferenceWorkloadMs(21);
   std::vector<SequenceRunResult> runs;
   for (const auto& make_source : plan.sources) {
     auto source = make_source(&error);
@@ -260,15 +260,13 @@ int ExecuteRun(const RunPlan& plan) {
                          "renderer or Mesa); nothing written",
                 1);
   }
-  const double reference_after_ms = ReferenceWorkloadMs(21);
   // Speed is judged against the reference workload timed on the estimating thread during the
-  // run (same load as the estimators); the idle figures before and after are for the record.
+  // run, under the same load as the estimators (bench/machine.h).
   std::vector<double> all_reference_ms;
   for (const SequenceRunResult& r : runs) {
     all_reference_ms.insert(all_reference_ms.end(), r.reference_ms.begin(), r.reference_ms.end());
   }
-  const double reference_ms = all_reference_ms.empty() ? 0.5 * (reference_before_ms + reference_after_ms)
-                                                       : MedianMs(all_reference_ms);
+  const double reference_ms = MedianMs(all_reference_ms);
   auto round3 = [](double v) { return std::round(v * 1000.0) / 1000.0; };
 
   json index_scenarios = json::array(), results_files = json::array(), skipped = json::array();
@@ -291,23 +289,21 @@ int ExecuteRun(const RunPlan& plan) {
         return Fail(cmd, error, 1);
       }
       results_files.push_back(rel);
-      timing_runs.push_back(TimingJson(r, e, r.reference_ms.empty() ? reference_ms : MedianMs(r.reference_ms)));
+      timing_runs.push_back(TimingJson(r, e, MedianMs(r.reference_ms)));
     }
     timing_sequences.push_back(json{{"scenario", r.scenario},
                                     {"frames", r.frames},
                                     {"render_median_ms", round3(MedianMs(r.source_ms))},
-                                    {"reference_workload_ms", round3(r.reference_ms.empty() ? reference_ms : MedianMs(r.reference_ms))},
+                                    {"reference_workload_ms", round3(MedianMs(r.reference_ms))},
                                     {"wall_s", round3(r.wall_s)},
                                     {"overlapped_frames_per_second", round3(r.frames / std::max(r.wall_s, 1e-9))}});
   }
+  // The options each estimator ran with, as RunSequence recorded them (same for every sequence).
   json estimators = json::array();
-  for (const EstimatorSpec& spec : plan.specs) {
-    auto e = spec.info->create(spec.settings, &error);
+  for (const EstimatorRunResult& e : runs.front().estimators) {
     json options = json::object();
-    if (e) {
-      for (const auto& [k, v] : e->OptionValues()) options[k] = v;
-    }
-    estimators.push_back(json{{"name", spec.info->name}, {"paper", spec.info->paper}, {"options", options}});
+    for (const auto& [k, v] : e.options) options[k] = v;
+    estimators.push_back(json{{"name", e.name}, {"paper", e.paper}, {"options", options}});
   }
   const json index{{"schema", kRunSchema},
                    {"producer", VersionString()},
@@ -324,7 +320,6 @@ int ExecuteRun(const RunPlan& plan) {
                     {"machine", MachineDescription()},
                     {"threads", "frames rendered (or read) on one thread, estimators run on another"},
                     {"reference_workload_ms", round3(reference_ms)},
-                    {"reference_workload_idle_ms_before_after", json::array({round3(reference_before_ms), round3(reference_after_ms)})},
                     {"runs", timing_runs},
                     {"sequences", timing_sequences}};
   if (!sim::WriteFileAtomically((root / "run.json").string(), DumpJson(index), &error) ||

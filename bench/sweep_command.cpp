@@ -78,13 +78,10 @@ bool ParseSweepParam(const std::string& text, std::string* name, std::vector<std
       return false;
     }
     for (int i = 0; i < static_cast<int>(count); ++i) {
-      // Rounded to 12 significant digits so that 0.1 steps print as 0.3, not 0.30000000000000004.
-      const double v = std::stod(common::FormatDouble(std::stod([&] {
-        char buf[32];
-        std::snprintf(buf, sizeof(buf), "%.12g", lo + i * step);
-        return std::string(buf);
-      }())));
-      values->push_back(common::FormatDouble(v));
+      // 12 significant digits, so that 0.1 steps print as 0.3, not 0.30000000000000004.
+      char buf[32];
+      std::snprintf(buf, sizeof(buf), "%.12g", lo + i * step);
+      values->push_back(buf);
     }
   } else {
     std::stringstream ss(spec);
