@@ -17,6 +17,7 @@
 #include <tiny_gltf.h>
 
 #include "sim/skinning.h"
+#include "sim/srgb.h"
 
 namespace posebench::sim {
 namespace {
@@ -27,13 +28,6 @@ constexpr int kFormatVersion = 1;
 bool Fail(std::string* error, const std::string& path, const std::string& what) {
   if (error) *error = path + ": " + what;
   return false;
-}
-
-float SrgbToLinear(float c) {
-  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
-}
-float LinearToSrgb(float c) {
-  return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
 }
 
 /// Rest-frame position of every joint (all joint frames are parallel to the body frame).

@@ -9,12 +9,13 @@
 #include <utility>
 
 #include <opencv2/core/hal/intrin.hpp>
-#include <opencv2/imgproc.hpp>  // cvtColor for texture upload only
+#include <opencv2/imgproc.hpp>  // cvtColor and resize for texture upload only
 
 #include "sim/render/camera_lut.h"
 #include "sim/render/gl_api.h"
 #include "sim/render/gl_context.h"
 #include "sim/render/shaders.h"
+#include "sim/srgb.h"
 
 namespace posebench::sim {
 
@@ -220,6 +221,36 @@ void SplitColorAndLabels(const std::uint8_t* rgba, const std::uint8_t* labels, s
   }
 }
 
+// A BGR8 sRGB texture as RGBA8 sRGB levels, level 0 the image itself and each next level half
+// the size (GL's rounding down, at least 1) down to 1x1, area-averaged in linear light.
+std::vector<cv::Mat> SrgbMipChain(const cv::Mat& bgr) {
+  assert(bgr.type() == CV_8UC3);
+  std::array<float, 256> to_linear;
+  for (int k = 0; k < 256; ++k) to_linear[k] = SrgbToLinear(static_cast<float>(k) / 255.0f);
+  std::vector<cv::Mat> levels(1);
+  cv::cvtColor(bgr, levels[0], cv::COLOR_BGR2RGBA);
+  cv::Mat linear(bgr.rows, bgr.cols, CV_32FC4);
+  for (int r = 0; r < bgr.rows; ++r) {
+    const std::uint8_t* in = levels[0].ptr<std::uint8_t>(r);
+    float* out = linear.ptr<float>(r);
+    for (int i = 0; i < 4 * bgr.cols; ++i) out[i] = to_linear[in[i]];
+  }
+  while (linear.cols > 1 || linear.rows > 1) {
+    cv::Mat half;
+    cv::resize(linear, half, cv::Size(std::max(1, linear.cols / 2), std::max(1, linear.rows / 2)),
+               0, 0, cv::INTER_AREA);
+    cv::Mat codes(half.rows, half.cols, CV_8UC4);
+    for (int r = 0; r < half.rows; ++r) {
+      const float* in = half.ptr<float>(r);
+      std::uint8_t* out = codes.ptr<std::uint8_t>(r);
+      for (int i = 0; i < 4 * half.cols; ++i) out[i] = LinearToSrgbCode(in[i]);
+    }
+    levels.push_back(codes);
+    linear = half;
+  }
+  return levels;
+}
+
 class GlRenderer final : public Renderer {
  public:
   GlRenderer(const RendererOptions& options, std::unique_ptr<GlContext> context, GlBackend backend)
@@ -284,7 +315,6 @@ class GlRenderer final : public Renderer {
         m.directional = gl_.GetUniformLocation(mp, "u_directional");
         m.dir_to_light = gl_.GetUniformLocation(mp, "u_dir_to_light");
         m.person = gl_.GetUniformLocation(mp, "u_person");
-        m.shadow_rect = gl_.GetUniformLocation(mp, "u_shadow_rect");
         gl_.UseProgram(mp);
         if (textured) gl_.Uniform1i(gl_.GetUniformLocation(mp, "u_texture"), 0);
         if (options_.shadows) gl_.Uniform1i(gl_.GetUniformLocation(mp, "u_shadow_map"), 1);
@@ -343,7 +373,8 @@ class GlRenderer final : public Renderer {
       for (int k = 0; k < 3; ++k) {
         v.position[k] = mesh.positions[i][k];
         v.normal[k] = mesh.normals[i][k];
-        v.color[k] = mesh.colors[i][k];
+        // Linear once here rather than per vertex and pass in the shader.
+        v.color[k] = SrgbToLinear(std::clamp(mesh.colors[i][k], 0.0f, 1.0f));
       }
       if (!mesh.uvs.empty()) {
         v.uv[0] = mesh.uvs[i].x();
@@ -408,11 +439,16 @@ class GlRenderer final : public Renderer {
     gl_.BindVertexArray(0);
 
     if (!mesh.texture.empty() && !mesh.uvs.empty()) {
-      cv::Mat rgba;
-      cv::cvtColor(mesh.texture, rgba, cv::COLOR_BGR2RGBA);
-      g.texture = render_texture(GL_SRGB8_ALPHA8, rgba.cols, rgba.rows, GL_RGBA,
-                                 GL_UNSIGNED_BYTE, rgba.data);
-      gl_.GenerateMipmap(GL_TEXTURE_2D);
+      // sRGB codes in a UNORM texture (decoded in the shader, see kMainFragmentGlsl), with a
+      // mip chain averaged in linear light here, as GL would for an sRGB texture.
+      const std::vector<cv::Mat> levels = SrgbMipChain(mesh.texture);
+      g.texture = render_texture(GL_RGBA8, levels[0].cols, levels[0].rows, GL_RGBA,
+                                 GL_UNSIGNED_BYTE, levels[0].data);
+      for (std::size_t l = 1; l < levels.size(); ++l) {
+        gl_.TexImage2D(GL_TEXTURE_2D, static_cast<GLint>(l), GL_RGBA8, levels[l].cols,
+                       levels[l].rows, 0, GL_RGBA, GL_UNSIGNED_BYTE, levels[l].data);
+      }
+      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, static_cast<GLint>(levels.size() - 1));
       gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
       gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
       gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
@@ -439,11 +475,10 @@ class GlRenderer final : public Renderer {
     Eigen::Matrix4d light_tex = Eigen::Matrix4d::Identity();
     Eigen::Vector3f to_light = lighting.direction_to_light_world;
     to_light = to_light.norm() > 0 ? to_light.normalized() : Eigen::Vector3f(0, 1, 0);
-    Eigen::Vector4f shadow_rect(1, 1, 0, 0);  // empty: nothing casts
     GLuint shadow_texture = 0;
     if (options_.shadows) {
       LightMatrices(lighting, to_light.cast<double>(), &light_clip, &light_tex);
-      shadow_rect = ShadowPass(items, light_clip, &light_tex, &shadow_texture);
+      shadow_texture = ShadowPass(items, light_clip, &light_tex);
     }
 
     EnsureTarget(lut.atlas_width_px, lut.atlas_height_px);
@@ -476,7 +511,6 @@ class GlRenderer final : public Renderer {
       gl_.Uniform3fv(m.ambient, 1, lighting.ambient_rgb.data());
       gl_.Uniform3fv(m.directional, 1, lighting.directional_rgb.data());
       gl_.Uniform3fv(m.dir_to_light, 1, to_light.data());
-      if (options_.shadows) gl_.Uniform4fv(m.shadow_rect, 1, shadow_rect.data());
     }
     if (options_.shadows) {
       gl_.ActiveTexture(GL_TEXTURE1);
@@ -719,9 +753,16 @@ class GlRenderer final : public Renderer {
     *tex = to_tex * light;
   }
 
+  // A texel rectangle [x0, x1) x [y0, y1) of a shadow target; empty when x1 <= x0.
+  struct TexelRect {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    bool empty() const { return x1 <= x0 || y1 <= y0; }
+  };
   struct ShadowTarget {
     GlName texture, fbo;
     int size = 0;
+    // Where casters were last drawn; every other texel holds the clear depth 1 (ShadowPass).
+    TexelRect drawn;
   };
   static constexpr int kShadowWindowPx = 256;
   // The small depth texture that the casters are drawn into when they fit (see ShadowPass).
@@ -750,23 +791,42 @@ class GlRenderer final : public Renderer {
       if (error) *error = "the shadow-map framebuffer is incomplete";
       return false;
     }
+    gl_.Disable(GL_SCISSOR_TEST);
+    gl_.DepthMask(GL_TRUE);
+    const float one = 1.0f;
+    gl_.ClearBufferfv(GL_DEPTH, 0, &one);  // the invariant ShadowTarget::drawn relies on
+    t->drawn = TexelRect{};
     return true;
   }
 
-  // Draws the casters into the part of the shadow map they cover and returns that part (see
-  // u_shadow_rect). The projection stays the whole region's, so texels keep fixed world
-  // positions; the scissor only saves clearing, rasterising and sampling the rest (a person
-  // covers a few percent of a 12 m region, and a full 1024^2 pass cost more than the frame).
+  // Clears rect of target t, scissored, leaving the scissor test on and t's framebuffer bound.
+  void ClearShadowRect(const ShadowTarget& t, const TexelRect& rect) {
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, t.fbo.get());
+    gl_.Viewport(0, 0, t.size, t.size);
+    gl_.Enable(GL_SCISSOR_TEST);
+    gl_.Scissor(rect.x0, rect.y0, rect.x1 - rect.x0, rect.y1 - rect.y0);
+    gl_.DepthMask(GL_TRUE);
+    const float one = 1.0f;
+    gl_.ClearBufferfv(GL_DEPTH, 0, &one);
+  }
+
+  // Draws the casters into the part of the shadow map they cover and returns the texture to
+  // sample. The projection stays the whole region's, so texels keep fixed world positions; the
+  // scissor only saves clearing and rasterising the rest (a person covers a few percent of a
+  // 12 m region, and a full 1024^2 pass cost more than the frame).
   //
   // The texel grid is the whole region's (shadow_map_size_px texels across), fixed in the world.
   // When the casters' part fits in kShadowWindowPx texels it is drawn into a small texture of
   // that size whose texel (0, 0) is the grid's texel (x0, y0): the same texels at the same world
   // positions, but llvmpipe's depth pass costs more on a larger render target (1024^2 measured
   // ~0.2-0.5 ms more per frame than 256^2 for the same triangles on the 2-core bench machine).
-  // *light_tex is moved onto the texture used; *texture is the one to sample.
-  Eigen::Vector4f ShadowPass(const std::vector<DrawItem>& items, const Eigen::Matrix4d& light_clip,
-                             Eigen::Matrix4d* light_tex, GLuint* texture) {
-    *texture = shadow_full_.texture.get();
+  // *light_tex is moved onto the texture used.
+  //
+  // Invariant: every texel of a target outside its `drawn` rectangle holds the clear depth 1,
+  // so the main pass samples without a bounds test (which llvmpipe would evaluate on every
+  // fragment): each pass clears the union of the last and the new rectangle, then draws.
+  GLuint ShadowPass(const std::vector<DrawItem>& items, const Eigen::Matrix4d& light_clip,
+                    Eigen::Matrix4d* light_tex) {
     const int s = options_.shadow_map_size_px;
     int x0 = s, y0 = s, x1 = 0, y1 = 0;
     const double sx = light_clip.block<1, 3>(0, 0).norm(), sy = light_clip.block<1, 3>(1, 0).norm();
@@ -775,7 +835,7 @@ class GlRenderer final : public Renderer {
       if (!items[i].casts_shadow || b.radius < 0) continue;
       const Eigen::Vector4d q = light_clip * b.center.homogeneous();
       const double rx = b.radius * sx, ry = b.radius * sy;
-      // NDC -> texels, widened by two texels for the filter footprint and rounding.
+      // NDC -> texels, widened by two texels for rounding.
       x0 = std::min(x0, static_cast<int>(std::floor((q.x() - rx + 1.0) * 0.5 * s)) - 2);
       x1 = std::max(x1, static_cast<int>(std::ceil((q.x() + rx + 1.0) * 0.5 * s)) + 2);
       y0 = std::min(y0, static_cast<int>(std::floor((q.y() - ry + 1.0) * 0.5 * s)) - 2);
@@ -785,10 +845,15 @@ class GlRenderer final : public Renderer {
     y0 = std::max(y0, 0);
     x1 = std::min(x1, s);
     y1 = std::min(y1, s);
-    if (x1 - x0 < 3 || y1 - y0 < 3) return Eigen::Vector4f(1, 1, 0, 0);
+    if (x1 - x0 < 3 || y1 - y0 < 3) {
+      // Nothing casts: the full map, cleared where it was drawn, is lit everywhere.
+      if (!shadow_full_.drawn.empty()) ClearShadowRect(shadow_full_, shadow_full_.drawn);
+      shadow_full_.drawn = TexelRect{};
+      return shadow_full_.texture.get();
+    }
     const int w = ShadowWindowPx();
     const bool windowed = w < s && x1 - x0 <= w && y1 - y0 <= w;
-    const ShadowTarget& target = windowed ? shadow_window_ : shadow_full_;
+    ShadowTarget& target = windowed ? shadow_window_ : shadow_full_;
     const int size = target.size;
     const int ox = windowed ? x0 : 0, oy = windowed ? y0 : 0;  // grid texel of target texel 0
     // Grid NDC -> target NDC and grid texture coordinates -> target texture coordinates.
@@ -801,14 +866,17 @@ class GlRenderer final : public Renderer {
     to_tex(0, 3) = -static_cast<double>(ox) / size;
     to_tex(1, 3) = -static_cast<double>(oy) / size;
     *light_tex = to_tex * *light_tex;
-    *texture = target.texture.get();
-    gl_.BindFramebuffer(GL_FRAMEBUFFER, target.fbo.get());
-    gl_.Viewport(0, 0, size, size);
-    gl_.Enable(GL_SCISSOR_TEST);
-    gl_.Scissor(x0 - ox, y0 - oy, x1 - x0, y1 - y0);
-    gl_.DepthMask(GL_TRUE);
-    const float one = 1.0f;
-    gl_.ClearBufferfv(GL_DEPTH, 0, &one);
+    const TexelRect rect{x0 - ox, y0 - oy, x1 - ox, y1 - oy};
+    TexelRect clear = rect;
+    if (!target.drawn.empty()) {
+      clear.x0 = std::min(clear.x0, target.drawn.x0);
+      clear.y0 = std::min(clear.y0, target.drawn.y0);
+      clear.x1 = std::max(clear.x1, target.drawn.x1);
+      clear.y1 = std::max(clear.y1, target.drawn.y1);
+    }
+    ClearShadowRect(target, clear);
+    gl_.Scissor(rect.x0, rect.y0, rect.x1 - rect.x0, rect.y1 - rect.y0);
+    target.drawn = rect;
     gl_.DepthFunc(GL_LESS);
     // Closed casters only need their light-facing side; culling the rest halves the triangles
     // llvmpipe sets up. The light's projection is not mirrored, hence counter-clockwise.
@@ -833,9 +901,7 @@ class GlRenderer final : public Renderer {
       gl_.DrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
     }
     gl_.BindVertexArray(0);
-    const float inv = 1.0f / static_cast<float>(size);
-    return Eigen::Vector4f((x0 - ox + 1) * inv, (y0 - oy + 1) * inv, (x1 - ox - 1) * inv,
-                           (y1 - oy - 1) * inv);
+    return target.texture.get();
   }
 
   void EnsureTarget(int w, int h) {
@@ -967,7 +1033,7 @@ class GlRenderer final : public Renderer {
   struct MainProgram {
     GlName program;
     GLint bones = -1, view_proj = -1, light_tex = -1, normal_offset = -1, ambient = -1,
-          directional = -1, dir_to_light = -1, person = -1, shadow_rect = -1;
+          directional = -1, dir_to_light = -1, person = -1;
   };
   // Indexed 2 * influence variant + textured.
   static constexpr int kNumMainPrograms = 2 * kInfluenceVariants;

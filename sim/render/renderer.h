@@ -16,10 +16,13 @@
 //
 // Shading: albedo = vertex colour (sRGB) * texture (sRGB; uv (0, 0) = top-left texel of the
 // image, glTF convention), lit in linear light as ambient + directional * max(N.L, 0) * shadow,
-// encoded back to sRGB. Shadows: one orthographic depth map from the directional light over
-// Lighting's region, on a texel grid fixed in the world (no shimmer as people move), sampled
-// with hardware 2x2 PCF; each frame only the part under the shadow casters is cleared and
-// drawn (into a 256^2 window texture on the same texel grid when it fits, the full map if not).
+// encoded back to sRGB. Textures are filtered (bilinear, nearest mip level of a chain averaged
+// in linear light) on their sRGB codes and then decoded, within one 8-bit code of the exact
+// curve: llvmpipe's fast texture path takes only UNORM formats. Shadows: one orthographic depth
+// map from the directional light over Lighting's region, on a texel grid fixed in the world (no
+// shimmer as people move), one nearest depth-compare sample per pixel; each frame only the part
+// under the shadow casters is cleared and drawn (into a 256^2 window texture on the same texel
+// grid when it fits, the full map if not).
 // An item may name a coarser shadow-caster proxy (DrawItem::shadow_mesh) that the shadow pass
 // draws instead of its mesh: llvmpipe's depth pass costs ~70 ns per caster triangle, which for a
 // detailed avatar is most of a small frame. Back faces are culled, also in the shadow pass:
@@ -151,8 +154,9 @@ class Renderer {
   /// image hashes, which are only comparable between identical descriptions.
   virtual std::string Description() const = 0;
 
-  /// Copies the mesh to static GPU buffers (skin joints and weights as vertex attributes, the
-  /// texture as sRGB with mipmaps; a texture without uvs is ignored). Asserts mesh.IsValid.
+  /// Copies the mesh to static GPU buffers (skin joints and weights as vertex attributes,
+  /// colours converted to linear, the texture with its mip chain; a texture without uvs is
+  /// ignored). Asserts mesh.IsValid.
   /// Ids count from 0 per renderer; meshes stay until the renderer is destroyed.
   virtual MeshId Upload(const Mesh& mesh) = 0;
 

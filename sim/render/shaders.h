@@ -67,9 +67,6 @@ out vec2 v_uv;
 out vec3 v_normal;
 out vec3 v_shadow;
 flat out uint v_part;
-vec3 SrgbToLinear(vec3 c) {
-  return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
-}
 void main() {
   BlendBones();
   vec3 world = SkinPoint(a_position);
@@ -78,7 +75,7 @@ void main() {
   // Normal offset keeps lit surfaces from shadowing themselves (acne) without a large bias.
   v_shadow = (u_light_tex * vec4(world + n * u_normal_offset_m, 1.0)).xyz;
   v_normal = n;
-  v_color = SrgbToLinear(clamp(a_color, 0.0, 1.0));
+  v_color = a_color;  // linear, converted once at upload
   v_uv = a_uv;
   v_part = a_part;
 }
@@ -91,33 +88,37 @@ in vec3 v_normal;
 in vec3 v_shadow;
 flat in uint v_part;
 #ifdef POSEBENCH_TEXTURED
+// Texels hold sRGB codes in a UNORM texture, filtered as codes and decoded here: llvmpipe
+// filters 8-bit UNORM textures on its fast fixed-point path but sRGB textures in float, which
+// measured ~0.4 ms more per 640x480 frame. The quartic (fitted to the sRGB curve, weighted by
+// the encoding's slope) stays within one 8-bit code of the exact decode on all 256 codes
+// (tests/sim/render/renderer_test.cpp); pow() here would cost what the fast path saves.
 uniform sampler2D u_texture;
+vec3 SrgbDecode(vec3 c) {
+  return c * (0.050857177 + c * (0.445261693 + c * (0.726175383 - 0.225609476 * c)));
+}
 #endif
 uniform vec3 u_ambient;
 uniform vec3 u_directional;
 uniform vec3 u_dir_to_light;
 uniform uint u_person;
 #ifdef POSEBENCH_SHADOWS
+// Every texel of the map outside this frame's casters holds the clear depth 1 and beyond the
+// map the border is 1 (see ShadowPass), so one unconditional lookup is right everywhere; the
+// reference depth is capped at 1 so that receivers past the map's far plane stay lit.
 uniform sampler2DShadow u_shadow_map;
-// The part of the map the casters were drawn into this frame, in texture coordinates, one
-// texel inside the drawn area so 2x2 filtering never reads texels of an earlier frame.
-uniform vec4 u_shadow_rect;
 #endif
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out uvec2 o_label;
 void main() {
   vec3 albedo = v_color;
 #ifdef POSEBENCH_TEXTURED
-  albedo *= texture(u_texture, v_uv).rgb;
+  albedo *= SrgbDecode(texture(u_texture, v_uv).rgb);
 #endif
   float ndl = max(dot(normalize(v_normal), u_dir_to_light), 0.0);
   float lit = 1.0;
 #ifdef POSEBENCH_SHADOWS
-  // llvmpipe samples under a mask whatever the condition, so the test only picks the result.
-  if (all(greaterThan(v_shadow.xy, u_shadow_rect.xy)) &&
-      all(lessThan(v_shadow.xy, u_shadow_rect.zw))) {
-    lit = texture(u_shadow_map, v_shadow);
-  }
+  lit = texture(u_shadow_map, vec3(v_shadow.xy, min(v_shadow.z, 1.0)));
 #endif
   vec3 c = albedo * (u_ambient + u_directional * (ndl * lit));
   // Linear; the sRGB colour buffer (GL_FRAMEBUFFER_SRGB) encodes it.

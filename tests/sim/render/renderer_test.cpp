@@ -688,5 +688,116 @@ TEST(RendererTest, ShadowMeshCastsInsteadOfTheMesh) {
   EXPECT_TRUE(SameBytes(plain.depth_m, proxied.depth_m));
 }
 
+// Under white light of exactly 1 (ambient only) a texel and a vertex colour come out as the
+// sRGB codes they went in as: proves the linear colours of Upload, the shader's approximate
+// sRGB decode of UNORM texels and the colour buffer's encode together. Tolerance 1 code: the
+// decode is a quartic within one code of the exact curve (see kMainFragmentGlsl), and the
+// encode rounds.
+TEST(RendererTest, TexelsAndColoursKeepTheirSrgbCodes) {
+  POSEBENCH_RENDERER_OR_SKIP(r, GlBackend::kAuto);
+  // A 16x16 texture holding every code once per channel (blue, green and red differ), each
+  // changing by at most 16 codes to a neighbouring texel: the pixel read lies up to half a
+  // pixel off the texel's centre, and a texel is ~26 pixels wide, so the bilinear filter blends
+  // in at most 2 % of a neighbour (0.3 code).
+  Mesh quad = MakeQuad(Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(0.8f, 0, 0),
+                       Eigen::Vector3f(0, 0.8f, 0), 1, Eigen::Vector3f(1, 1, 1));
+  quad.texture = cv::Mat(16, 16, CV_8UC3);
+  for (int k = 0; k < 256; ++k) {
+    quad.texture.at<cv::Vec3b>(k / 16, k % 16) =
+        cv::Vec3b(static_cast<std::uint8_t>(k), static_cast<std::uint8_t>(255 - k),
+                  static_cast<std::uint8_t>((k % 16) * 16 + k / 16));
+  }
+  // uv (0, 0) is the top-left texel; the quad's corners are (-u - v), (+u - v), (+u + v), ...
+  quad.uvs = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+  Lighting white;
+  white.ambient_rgb = Eigen::Vector3f(1, 1, 1);
+  white.directional_rgb = Eigen::Vector3f::Zero();
+  DrawItem item;
+  item.mesh = r->Upload(quad);
+  item.casts_shadow = false;
+  const PinholeCamera cam = PinholeCamera::KinectV1();
+  const Eigen::Isometry3d T = LookAt(Eigen::Vector3d(0, 0, 2.0), Eigen::Vector3d(0, 0, 0));
+  RenderedFrame f;
+  r->Render({item}, white, cam, T, &f);
+  const Eigen::Isometry3d Tcw = T.inverse();
+  int worst = 0;
+  for (int k = 0; k < 256; ++k) {
+    // The world point at texel k's centre (texel row 0 at the top, +y world).
+    const double x = -0.8 + 1.6 * ((k % 16) + 0.5) / 16.0;
+    const double y = 0.8 - 1.6 * ((k / 16) + 0.5) / 16.0;
+    const Eigen::Vector2d px = *cam.Project(Tcw * Eigen::Vector3d(x, y, 0));
+    const cv::Vec3b got = f.bgr.at<cv::Vec3b>(static_cast<int>(std::lround(px.y())),
+                                              static_cast<int>(std::lround(px.x())));
+    const cv::Vec3b want = quad.texture.at<cv::Vec3b>(k / 16, k % 16);
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(got[c] - want[c]));
+  }
+  EXPECT_LE(worst, 1);
+
+  // Untextured: the vertex colour's codes.
+  worst = 0;
+  for (int k = 0; k < 256; k += 5) {
+    const float v = static_cast<float>(k) / 255.0f;
+    DrawItem plain;
+    plain.mesh = r->Upload(MakeQuad(Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(0.8f, 0, 0),
+                                    Eigen::Vector3f(0, 0.8f, 0), 1,
+                                    Eigen::Vector3f(v, 1.0f - v, 0.5f * v)));
+    plain.casts_shadow = false;
+    r->Render({plain}, white, cam, T, &f);
+    const cv::Vec3b got = f.bgr.at<cv::Vec3b>(cam.height_px / 2, cam.width_px / 2);
+    const int want[3] = {static_cast<int>(std::lround(127.5f * v)), 255 - k, k};  // B, G, R
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(got[c] - want[c]));
+  }
+  EXPECT_LE(worst, 1);
+}
+
+// The shadow map keeps no trace of earlier frames: a renderer that drew other shadows before
+// (in its small window texture, in the full map, and a frame with no caster) gives the same
+// bytes as a fresh one.
+TEST(RendererTest, ShadowsOfEarlierFramesLeaveNoTrace) {
+  POSEBENCH_RENDERER_OR_SKIP(used, GlBackend::kAuto);
+  POSEBENCH_RENDERER_OR_SKIP(fresh, GlBackend::kAuto);
+  const Mesh floor_mesh = MakeQuad(Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(0, 0, 3),
+                                   Eigen::Vector3f(3, 0, 0), 0);
+  const Mesh box_mesh =
+      MakeBox(Eigen::Vector3f(0, 0.8f, 0), Eigen::Vector3f(0.3f, 0.05f, 0.3f), 4);
+  Lighting light;
+  light.direction_to_light_world = Eigen::Vector3f(0.2f, 1, 0.1f);
+  const PinholeCamera cam = PinholeCamera::KinectV1().Scaled(320, 240);
+  const Eigen::Isometry3d T = LookAt(Eigen::Vector3d(0, 1.5, 3.0), Eigen::Vector3d(0, 0, 0));
+  auto scene = [&](Renderer& r, std::vector<Eigen::Vector3f> boxes) {
+    DrawItem floor;
+    floor.mesh = r.Upload(floor_mesh);
+    floor.casts_shadow = false;
+    const MeshId box = r.Upload(box_mesh);
+    std::vector<DrawItem> items = {floor};
+    for (const Eigen::Vector3f& at : boxes) {
+      DrawItem b;
+      b.mesh = box;
+      b.T_world_mesh = Eigen::Translation3f(at) * Eigen::Isometry3f::Identity();
+      items.push_back(b);
+    }
+    return items;
+  };
+  RenderedFrame before, after, reference;
+  // Near boxes fit the window texture; boxes 5 m apart need the full map.
+  for (const auto& earlier : std::vector<std::vector<Eigen::Vector3f>>{
+           {{0.8f, 0, 0.5f}}, {{-4.0f, 0, 0}, {1.0f, 0, 0}}, {}}) {
+    used->Render(scene(*used, earlier), light, cam, T, &before);
+  }
+  const std::vector<Eigen::Vector3f> now = {{-0.6f, 0, -0.3f}};
+  used->Render(scene(*used, now), light, cam, T, &after);
+  fresh->Render(scene(*fresh, now), light, cam, T, &reference);
+  EXPECT_TRUE(SameBytes(after.bgr, reference.bgr));
+  // And the last frame really had a shadow to leave behind (the one with none does not count).
+  used->Render(scene(*used, {{0.8f, 0, 0.5f}}), light, cam, T, &before);
+  EXPECT_FALSE(SameBytes(before.bgr, reference.bgr));
+  used->Render(scene(*used, now), light, cam, T, &after);
+  EXPECT_TRUE(SameBytes(after.bgr, reference.bgr));
+  // Back from the full map to the window.
+  used->Render(scene(*used, {{-4.0f, 0, 0}, {1.0f, 0, 0}}), light, cam, T, &before);
+  used->Render(scene(*used, now), light, cam, T, &after);
+  EXPECT_TRUE(SameBytes(after.bgr, reference.bgr));
+}
+
 }  // namespace
 }  // namespace posebench::sim
