@@ -32,13 +32,34 @@ class WorldSource final : public FrameSource {
   double Fps() const override { return world_->scenario().fps; }
   std::string Origin() const override { return "rendered"; }
   std::string RendererDescription() const override { return world_->RendererDescription(); }
-  bool Read(int index, sim::WorldFrame* frame, std::string*) override {
+  // The truth is scored as a sequence folder holds it (ground_truth.jsonl, rounded to 1e-6;
+  // camera poses and time at full precision, from cameras.jsonl), so that a run on the folder
+  // `posebench render` wrote scores byte for byte like this live one: unrounded, a figure
+  // printed to 6 decimals can differ in its last digit between the two.
+  bool Read(int index, sim::WorldFrame* frame, std::string* error) override {
     world_->RenderFrame(index, frame);
+    camera_names_.clear();
+    poses_.clear();
+    for (const sim::CameraFrame& c : frame->cameras) {
+      camera_names_.push_back(c.name);
+      poses_.push_back({c.T_world_camera, c.tilt_rad});
+    }
+    const double time_s = frame->time_s;
+    if (!sim::FrameTruthFromJson(sim::FrameTruthToJson(*frame), camera_names_, frame, error)) {
+      return false;
+    }
+    frame->time_s = time_s;
+    for (std::size_t i = 0; i < poses_.size(); ++i) {
+      frame->cameras[i].T_world_camera = poses_[i].first;
+      frame->cameras[i].tilt_rad = poses_[i].second;
+    }
     return true;
   }
 
  private:
   std::unique_ptr<sim::World> world_;
+  std::vector<std::string> camera_names_;
+  std::vector<std::pair<Eigen::Isometry3d, double>> poses_;
 };
 
 class SequenceSource final : public FrameSource {
