@@ -1,5 +1,5 @@
 // Renderer throughput: frames per second (items/s) for the sizes the bench uses, with the
-// "default" avatar of sim/avatar (BuildAvatar: ~18k triangles, skinned, textured) on a textured
+// "default" avatar of sim/avatar (BuildAvatar: ~12k triangles, skinned, textured) on a textured
 // floor, shadows on and cast by the avatar's coarse shadow proxy (Avatar::shadow_mesh, as
 // sim/world draws people), full read-back (colour, depth, part and person labels). The
 // *FullMeshShadow variants cast with the full mesh instead, for comparison; *Capsules keeps the

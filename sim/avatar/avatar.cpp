@@ -1153,7 +1153,7 @@ bool BuildAvatar(const AvatarPreset& preset, const AvatarMeshOptions& options, A
   a.rest_root_height_m = common::RootHeight(a.lengths);
   const double H = preset.body.ScaledHeight();
   const double kh = H / 1.75;
-  const double h = options.voxel_m > 0.0 ? options.voxel_m : H / 110.0;
+  const double h = options.voxel_m > 0.0 ? options.voxel_m : H / 90.0;
 
   const BodyField field(preset, a.skeleton, a.lengths, a.rest_root_height_m, h);
   const Grid g = SampleField(field, h, 2.5, 0.0);

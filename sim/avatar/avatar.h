@@ -22,9 +22,12 @@
 namespace posebench::sim {
 
 struct AvatarMeshOptions {
-  /// Marching-cubes cell edge in metres. 0 = automatic: stature (g * H) / 110, which gives about
-  /// 18k triangles for the default body and about s times that for others; smaller cells give
-  /// quadratically more triangles.
+  /// Marching-cubes cell edge in metres. 0 = automatic: stature (g * H) / 90, which gives about
+  /// 12k triangles for the default body (11k-13k over the presets, about s times that for
+  /// others); smaller cells give quadratically more triangles. The renderer's cost grows with
+  /// the triangles even where they are smaller than a pixel (llvmpipe shades each in 4x4-pixel
+  /// blocks): H / 110 (18k) measured ~15 % slower per 640x480 frame and looked the same in a
+  /// 1 m close-up of the head.
   double voxel_m = 0.0;
   /// Taubin (lambda = 0.5, mu = -0.53) smoothing passes after polygonisation; each pass removes
   /// marching-cubes terracing without shrinking the body. 0 keeps the raw iso-surface.
@@ -35,10 +38,10 @@ struct AvatarMeshOptions {
   /// Edge of the square texture atlas in texels (power of two, 128..4096).
   int texture_size = 512;
   /// Shadow-caster proxy (Avatar::shadow_mesh): marching cubes of the same body on cells this
-  /// many times voxel_m (1..8; 0 = build none). 2.5 gives about 2.6k triangles for the default
-  /// body, against ~18k for the mesh.
+  /// many times voxel_m (1..8; 0 = build none). 2.5 gives about 1.7k triangles for the default
+  /// body, against ~12k for the mesh.
   double shadow_proxy_voxel_scale = 2.5;
-  /// How far inside the body's surface the proxy lies, in proxy cells (0..1; 0.1 = 4 mm for the
+  /// How far inside the body's surface the proxy lies, in proxy cells (0..1; 0.1 = 5 mm for the
   /// default body). Its vertices lie on that inset level set and its flat facets inside convex
   /// parts; the inset keeps the facets across hollows (armpits, crotch, fillets) from cutting
   /// outside the true surface, where they would shadow the body's own lit side (acne). Every
