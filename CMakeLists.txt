@@ -27,6 +27,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(assimp REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
 add_subdirectory(sim)
 add_subdirectory(bench)
 

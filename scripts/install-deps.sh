@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libopencv-dev
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev
   libassimp-dev libtinygltf-dev
-  libyaml-cpp-dev nlohmann-json3-dev libssl-dev
+  libyaml-cpp-dev nlohmann-json3-dev libssl-dev libpng-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   # reports: Chart.js is inlined into the HTML; headless Chromium checks that it renders
   libjs-chart.js chromium-headless-shell

@@ -4,6 +4,6 @@ file(GLOB_RECURSE POSEBENCH_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE
 add_library(posebench_sim ${POSEBENCH_SIM_SOURCES})
 target_link_libraries(posebench_sim
   PUBLIC posebench_common yaml-cpp nlohmann_json::nlohmann_json
-  PRIVATE tinygltf assimp::assimp OpenSSL::Crypto ${CMAKE_DL_LIBS})
+  PRIVATE tinygltf assimp::assimp OpenSSL::Crypto PNG::PNG ZLIB::ZLIB ${CMAKE_DL_LIBS})
 # Where the committed assets live, for defaults; a user can point elsewhere.
 target_compile_definitions(posebench_sim PUBLIC POSEBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -9,11 +9,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "algorithms/common/rotation.h"
 #include "sim/sequence/ground_truth_json.h"
+#include "sim/sequence/png_writer.h"
 
 namespace posebench::sim {
 namespace {
@@ -48,15 +48,9 @@ bool WriteRaw(const fs::path& path, const cv::Mat& m, std::string* error) {
 }
 
 bool WritePng(const fs::path& path, const cv::Mat& m, int compression, std::string* error) {
-  // Run-length deflate suits rendered images (flat regions, label maps): measured here it was
-  // about 25 % faster than the default strategy and gave smaller files.
-  if (!cv::imwrite(path.string(), m,
-                   {cv::IMWRITE_PNG_COMPRESSION, compression, cv::IMWRITE_PNG_STRATEGY,
-                    cv::IMWRITE_PNG_STRATEGY_RLE})) {
-    *error = path.string() + ": PNG write failed";
-    return false;
-  }
-  return true;
+  PngWriteOptions options;
+  options.compression_level = compression;
+  return WritePngFile(path.string(), m, options, error);
 }
 
 bool WriteCalibration(const fs::path& path, const CameraFrame& c, std::string* error) {
