@@ -158,15 +158,23 @@ CameraSpec ParseCamera(const YAML::Node& node, const std::string& file, const st
       }
     }
   }
+  // Fish-eye cameras give colour only: asking one for depth is an error, not a silent no.
+  const bool fisheye = std::holds_alternative<common::FisheyeCamera>(c.model);
+  if (fisheye) c.sensor.depth = false;
   if (YAML::Node s = m.Node("sensor")) {
     CheckedMap sm(s, file, ctx + ".sensor");
     c.sensor.depth = sm.Bool("depth", c.sensor.depth);
+    if (fisheye && c.sensor.depth) {
+      throw ParseError(sm.Error(sm.Node("depth"), "depth",
+                                "a fish-eye camera gives colour only (expected false or absent)"));
+    }
     c.sensor.depth_noise = sm.Bool("depth_noise", c.sensor.depth_noise);
     c.sensor.rgb_noise = sm.Bool("rgb_noise", c.sensor.rgb_noise);
     c.sensor.exposure_gain = sm.Number("exposure_gain", c.sensor.exposure_gain, 0.05, 20.0);
     sm.Finish();
   }
-  if (std::holds_alternative<common::FisheyeCamera>(c.model)) c.sensor.depth = false;
+  // Without depth there is no depth noise (the manifest records both).
+  if (!c.sensor.depth) c.sensor.depth_noise = false;
   m.Finish();
   return c;
 }

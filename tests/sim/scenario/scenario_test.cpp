@@ -54,6 +54,8 @@ cameras:
   ASSERT_EQ(s.cameras.size(), 2u);
   EXPECT_TRUE(std::holds_alternative<common::FisheyeCamera>(s.cameras[1].model));
   EXPECT_FALSE(s.cameras[1].sensor.depth);  // fish-eye cameras give colour only
+  EXPECT_FALSE(s.cameras[1].sensor.depth_noise);
+  EXPECT_TRUE(s.cameras[0].sensor.depth_noise);
   EXPECT_NEAR(TiltAt(s.cameras[1], 0.6), 15.0 * 3.14159265358979 / 180.0, 1e-12);
   EXPECT_NEAR(TiltAt(s.cameras[1], 1.6), 0.0, 1e-12);  // cycles
 }
@@ -76,6 +78,12 @@ TEST(ScenarioTest, OutOfRangeAndWrongTypesAreNamed) {
   EXPECT_NE(ParseError("people:\n  - body: {segments_m: {shin: 0.4}}\n").find("'shin'"),
             std::string::npos);
   EXPECT_NE(ParseError("cameras: [{name: a}, {name: a}]\n").find("used twice"), std::string::npos);
+  const std::string fish = ParseError(
+      "cameras:\n  - {name: f, model: fisheye, width_px: 640, height_px: 480, fov_deg: 185,\n"
+      "     position_m: [0, 1, 2], look_at_m: [0, 1, 0], sensor: {depth: true}}\n");
+  EXPECT_NE(fish.find("test.yaml:3"), std::string::npos) << fish;
+  EXPECT_NE(fish.find("sensor.depth: a fish-eye camera gives colour only"), std::string::npos)
+      << fish;
 }
 
 TEST(ScenarioTest, MissingBvhFileNamesTheFileAndWhereItLooked) {
