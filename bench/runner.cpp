@@ -37,7 +37,7 @@ class WorldSource final : public FrameSource {
   // `posebench render` wrote scores byte for byte like this live one: unrounded, a figure
   // printed to 6 decimals can differ in its last digit between the two.
   bool Read(int index, sim::WorldFrame* frame, std::string* error) override {
-    world_->RenderFrame(index, frame);
+    world_->RenderExact(index, frame);
     camera_names_.clear();
     poses_.clear();
     for (const sim::CameraFrame& c : frame->cameras) {
@@ -55,6 +55,7 @@ class WorldSource final : public FrameSource {
     }
     return true;
   }
+  void Complete(sim::WorldFrame* frame) override { world_->ApplySensors(frame); }
 
  private:
   std::unique_ptr<sim::World> world_;
@@ -147,8 +148,11 @@ bool RunSequence(FrameSource& source, const std::vector<EstimatorSpec>& specs,
     ReferenceWorkload reference;
     int done = 0;
     while (Slot* slot = handoff.AcquireReady()) {
+      const auto complete_start = Clock::now();
+      source.Complete(&slot->frame);
       const sim::WorldFrame& frame = slot->frame;
-      result.source_ms.push_back(slot->source_ms);
+      // Frame production in all: Read on the other thread, Complete here.
+      result.source_ms.push_back(slot->source_ms + MsSince(complete_start));
       sim::ObservationOf(frame, &observation);
       for (const common::CameraObservation& c : observation.cameras) {
         sim::HashCameraObservation(c.bgr, c.depth_m, &sha);

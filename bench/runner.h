@@ -30,7 +30,12 @@ class FrameSource {
   /// "rendered" or "sequence DIR": recorded in results.
   virtual std::string Origin() const = 0;
   virtual std::string RendererDescription() const = 0;
+  /// Frame index into frame, on the producing thread.
   virtual bool Read(int index, sim::WorldFrame* frame, std::string* error) = 0;
+  /// The rest of a frame Read returned, on the estimating thread before the estimators see it
+  /// (while the producing thread reads the next frame): the live source applies its sensor
+  /// noise here, which moves ~4 ms of a Kinect frame off the rendering thread.
+  virtual void Complete(sim::WorldFrame*) {}
 };
 
 /// A live World (renders each frame). Takes ownership.

@@ -1,6 +1,7 @@
 #include "sim/world.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 #include "algorithms/common/random.h"
@@ -296,6 +297,11 @@ int World::NumFrames() const {
 std::string World::RendererDescription() const { return impl_->renderer->Description(); }
 
 void World::RenderFrame(int index, WorldFrame* out) {
+  RenderExact(index, out);
+  ApplySensors(out);
+}
+
+void World::RenderExact(int index, WorldFrame* out) {
   Impl& w = *impl_;
   const Scenario& s = w.scenario;
   const double t = s.TimeS(index);
@@ -366,18 +372,6 @@ void World::RenderFrame(int index, WorldFrame* out) {
     cf.T_world_camera = CameraPoseAt(spec, t);
     cf.tilt_rad = TiltAt(spec, t);
     w.renderer->Render(w.items, light, spec.model, cf.T_world_camera, &cf.exact);
-    cf.exact.bgr.copyTo(cf.bgr);
-    Impl::Camera& sensor = w.cameras[ci];
-    const std::uint64_t frame_seed = FrameSeed(s.seed, index);
-    common::Random rgb_rng(frame_seed, sensor.rgb_stream);
-    ApplyRgbNoise(sensor.rgb_noise, &rgb_rng, &cf.bgr);
-    if (spec.sensor.depth && std::holds_alternative<common::PinholeCamera>(spec.model)) {
-      cf.exact.depth_m.copyTo(cf.depth_m);
-      common::Random depth_rng(frame_seed, sensor.depth_stream);
-      sensor.depth_noise.Apply(std::get<common::PinholeCamera>(spec.model), &depth_rng, &cf.depth_m);
-    } else {
-      cf.depth_m.release();
-    }
   }
   for (std::size_t i = 0; i < w.people.size(); ++i) {
     PersonTruth& truth = out->people[i];
@@ -386,6 +380,28 @@ void World::RenderFrame(int index, WorldFrame* out) {
       const CameraFrame& cf = out->cameras[ci];
       truth.views[ci] = MakePersonView(truth, states[i], cf.model, cf.T_world_camera, cf.exact.depth_m,
                                        cf.exact.part_id, cf.exact.person_id);
+    }
+  }
+}
+
+void World::ApplySensors(WorldFrame* frame) {
+  Impl& w = *impl_;
+  const Scenario& s = w.scenario;
+  assert(frame->cameras.size() == s.cameras.size());
+  const std::uint64_t frame_seed = FrameSeed(s.seed, frame->index);
+  for (std::size_t ci = 0; ci < s.cameras.size(); ++ci) {
+    const CameraSpec& spec = s.cameras[ci];
+    CameraFrame& cf = frame->cameras[ci];
+    Impl::Camera& sensor = w.cameras[ci];
+    cf.exact.bgr.copyTo(cf.bgr);
+    common::Random rgb_rng(frame_seed, sensor.rgb_stream);
+    ApplyRgbNoise(sensor.rgb_noise, &rgb_rng, &cf.bgr);
+    if (spec.sensor.depth && std::holds_alternative<common::PinholeCamera>(spec.model)) {
+      cf.exact.depth_m.copyTo(cf.depth_m);
+      common::Random depth_rng(frame_seed, sensor.depth_stream);
+      sensor.depth_noise.Apply(std::get<common::PinholeCamera>(spec.model), &depth_rng, &cf.depth_m);
+    } else {
+      cf.depth_m.release();
     }
   }
 }

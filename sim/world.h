@@ -62,8 +62,18 @@ class World {
   /// The renderer's description (backend, GL vendor, renderer, version): hashes are comparable
   /// only between equal descriptions.
   std::string RendererDescription() const;
-  /// Renders frame `index` (0-based) into out, reusing its buffers.
+  /// Renders frame `index` (0-based) into out, reusing its buffers: RenderExact, then
+  /// ApplySensors.
   void RenderFrame(int index, WorldFrame* out);
+  /// Frame `index` without its sensor images: time, truth, camera poses and every camera's
+  /// exact images (CameraFrame::exact); bgr and depth_m are left as they were.
+  void RenderExact(int index, WorldFrame* out);
+  /// The sensor images of a frame RenderExact made: bgr and depth_m from the exact images
+  /// through each camera's noise model, seeded by (scenario seed, frame->index, camera), so the
+  /// result does not depend on which frames came before. Uses only the sensor models, which
+  /// RenderExact never touches: one thread may run this on frame i while another renders
+  /// frame i + 1 (never two ApplySensors at once).
+  void ApplySensors(WorldFrame* frame);
 
  private:
   struct Impl;
