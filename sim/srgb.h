@@ -1,5 +1,5 @@
-// sRGB transfer functions (IEC 61966-2-1), the one definition used by mesh I/O and the renderer.
-// Values are in [0, 1]; inputs outside are not clamped.
+// sRGB transfer functions (IEC 61966-2-1), the one definition used by mesh I/O, the renderer and
+// the RGB sensor model. Values are in [0, 1]; inputs outside are not clamped.
 #pragma once
 
 #include <cmath>
@@ -7,14 +7,16 @@
 
 namespace posebench::sim {
 
-/// sRGB-encoded value -> linear light.
-inline float SrgbToLinear(float c) {
-  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+/// sRGB-encoded value -> linear light (float or double).
+template <typename T>
+T SrgbToLinear(T c) {
+  return c <= T(0.04045) ? c / T(12.92) : std::pow((c + T(0.055)) / T(1.055), T(2.4));
 }
 
-/// Linear light -> sRGB-encoded value.
-inline float LinearToSrgb(float l) {
-  return l <= 0.0031308f ? 12.92f * l : 1.055f * std::pow(l, 1.0f / 2.4f) - 0.055f;
+/// Linear light -> sRGB-encoded value (float or double).
+template <typename T>
+T LinearToSrgb(T l) {
+  return l <= T(0.0031308) ? T(12.92) * l : T(1.055) * std::pow(l, T(1) / T(2.4)) - T(0.055);
 }
 
 /// Linear light -> the nearest 8-bit sRGB code (clamped to 0..255).

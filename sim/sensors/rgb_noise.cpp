@@ -7,18 +7,9 @@
 #include <cstdint>
 
 #include "sim/sensors/fast_normal.h"
+#include "sim/srgb.h"
 
 namespace posebench::sim {
-namespace {
-
-double SrgbToLinear(double c) {
-  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-}
-double LinearToSrgb(double l) {
-  return l <= 0.0031308 ? 12.92 * l : 1.055 * std::pow(l, 1.0 / 2.4) - 0.055;
-}
-
-}  // namespace
 
 bool RgbNoiseOptions::IsValid(std::string* error) const {
   auto fail = [&](const std::string& m) {
