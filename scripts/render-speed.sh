@@ -33,6 +33,13 @@ for r in $(seq "$reps"); do
          split($i, kv, "="); v = kv[2]; sub(/\/s$/, "", v); k = (v ~ /k$/); sub(/k$/, "", v);
          s[$1] += k ? 1000 * v : v } }
        END { for (n in s) printf "%s %.1f\n", n, s[n] }' "$tmp/core0" "$tmp/core1" >> "$tmp/sums"
+  for out in "$tmp/core0" "$tmp/core1"; do
+    if ! grep -q '^BM_.*items_per_second=' "$out"; then
+      echo "render-speed: no benchmark matched '$filter' or it failed; its output:" >&2
+      cat "$out" >&2
+      exit 1
+    fi
+  done
   if [ -t 2 ]; then printf 'render-speed: round %d/%d\r' "$r" "$reps" >&2; fi
 done
 if [ -t 2 ]; then echo >&2; fi
