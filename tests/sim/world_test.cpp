@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 
 #include <unistd.h>
@@ -92,6 +93,38 @@ TEST(WorldTest, SameScenarioTwiceGivesIdenticalFramesAndTruth) {
   auto b = MakeWorld(kScenario, GlBackend::kAuto, &error);
   ASSERT_TRUE(b) << error;
   EXPECT_EQ(HashFrames(a.get()), HashFrames(b.get()));
+}
+
+// posebench run renders frame i + 1 while another thread applies frame i's sensor noise: the
+// two halves give RenderFrame's bytes, whatever order the frames' noise is applied in.
+TEST(WorldTest, RenderExactThenApplySensorsEqualsRenderFrameInAnyOrder) {
+  std::string noisy = kScenario;
+  const std::string quiet = "sensor: {depth_noise: false, rgb_noise: false}";
+  noisy.replace(noisy.find(quiet), quiet.size(), "sensor: {depth_noise: true, rgb_noise: true}");
+  std::string error;
+  auto whole = MakeWorld(noisy, GlBackend::kAuto, &error);
+  ASSERT_TRUE(whole) << error;
+  auto split = MakeWorld(noisy, GlBackend::kAuto, &error);
+  ASSERT_TRUE(split) << error;
+  WorldFrame reference[2], halves[2];
+  for (int i = 0; i < 2; ++i) whole->RenderFrame(i, &reference[i]);
+  split->RenderExact(0, &halves[0]);
+  split->RenderExact(1, &halves[1]);
+  EXPECT_TRUE(halves[1].cameras[0].bgr.empty());  // no sensor images before ApplySensors
+  split->ApplySensors(&halves[1]);
+  split->ApplySensors(&halves[0]);
+  for (int i = 0; i < 2; ++i) {
+    const CameraFrame& a = reference[i].cameras[0];
+    const CameraFrame& b = halves[i].cameras[0];
+    ASSERT_EQ(a.bgr.size(), b.bgr.size());
+    EXPECT_EQ(cv::norm(a.bgr, b.bgr, cv::NORM_INF), 0) << "frame " << i;
+    ASSERT_EQ(a.depth_m.size(), b.depth_m.size());
+    EXPECT_EQ(std::memcmp(a.depth_m.data, b.depth_m.data, a.depth_m.total() * sizeof(float)), 0)
+        << "frame " << i;
+    EXPECT_EQ(FrameTruthToJson(reference[i]).dump(), FrameTruthToJson(halves[i]).dump());
+    // The noise really is on: the sensor images differ from the exact ones.
+    EXPECT_GT(cv::norm(b.bgr, b.exact.bgr, cv::NORM_INF), 0);
+  }
 }
 
 TEST(WorldTest, EglAndOsMesaGiveByteIdenticalFrames) {
