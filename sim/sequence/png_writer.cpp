@@ -18,7 +18,7 @@ struct FileCloser {
 class PngWriteStruct {
  public:
   PngWriteStruct() {
-    png_ = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, &OnError, &OnWarning);
+    png_ = png_create_write_struct(PNG_LIBPNG_VER_STRING, this, &OnError, &OnWarning);
     if (png_ != nullptr) info_ = png_create_info_struct(png_);
   }
   ~PngWriteStruct() {
@@ -33,9 +33,10 @@ class PngWriteStruct {
   const char* message() const { return message_; }
 
  private:
+  // Records the message and jumps back to WriteRows' setjmp.
   static void OnError(png_structp png, png_const_charp message) {
     auto* self = static_cast<PngWriteStruct*>(png_get_error_ptr(png));
-    if (self != nullptr) std::snprintf(self->message_, sizeof(self->message_), "%s", message);
+    std::snprintf(self->message_, sizeof(self->message_), "%s", message);
     png_longjmp(png, 1);
   }
   static void OnWarning(png_structp, png_const_charp) {}
@@ -43,8 +44,6 @@ class PngWriteStruct {
   png_structp png_ = nullptr;
   png_infop info_ = nullptr;
   char message_[256] = "";
-
-  friend bool WriteRows(PngWriteStruct&, std::FILE*, const cv::Mat&, int);
 };
 
 // Everything libpng may longjmp out of, in a function that owns no object with a destructor
@@ -52,7 +51,6 @@ class PngWriteStruct {
 bool WriteRows(PngWriteStruct& s, std::FILE* file, const cv::Mat& image, int level) {
   png_structp png = s.png();
   png_infop info = s.info();
-  png_set_error_fn(png, &s, &PngWriteStruct::OnError, &PngWriteStruct::OnWarning);
   if (setjmp(png_jmpbuf(png))) return false;
   png_init_io(png, file);
   const bool sixteen = image.depth() == CV_16U;
