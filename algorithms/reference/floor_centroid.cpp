@@ -1,15 +1,9 @@
 #include "algorithms/reference/floor_centroid.h"
 
-#include <algorithm>
-
 namespace posebench::reference {
 
 bool FloorCentroidEstimator::Options::IsValid(std::string* error) const {
-  std::string e;
-  if (!segmenter.IsValid(&e)) {
-    if (error) *error = "segmenter." + e;
-    return false;
-  }
+  if (!segmenter.IsValidAsMember(error)) return false;
   if (!(lying_max_height_m > 0.0) || !(sitting_max_height_m > lying_max_height_m)) {
     if (error) *error = "need 0 < lying_max_height_m < sitting_max_height_m";
     return false;
@@ -47,12 +41,9 @@ void FloorCentroidEstimator::Reset() { segmenter_.Reset(); }
 
 common::Estimate FloorCentroidEstimator::Process(const common::Observation& observation) {
   common::Estimate estimate;
-  const PersonPoints& person = segmenter_.Find(observation);
-  estimate.camera_index = std::max(0, person.camera_index);
-  if (!person.found) {
-    estimate.reason = person.reason;
-    return estimate;
-  }
+  const PersonPoints* found = segmenter_.FindFor(observation, &estimate);
+  if (found == nullptr) return estimate;
+  const PersonPoints& person = *found;
   estimate.floor_position_world_m =
       Eigen::Vector3d(person.centroid_world_m.x(), 0.0, person.centroid_world_m.z());
   if (person.top_height_m < options_.lying_max_height_m) {

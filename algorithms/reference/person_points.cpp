@@ -40,6 +40,13 @@ bool SameCamera(const common::CameraModel& a, const common::CameraModel& b) {
 
 }  // namespace
 
+bool PersonSegmenterOptions::IsValidAsMember(std::string* error) const {
+  std::string e;
+  if (IsValid(&e)) return true;
+  if (error) *error = "segmenter." + e;
+  return false;
+}
+
 bool PersonSegmenterOptions::IsValid(std::string* error) const {
   if (pixel_stride < 1 || pixel_stride > 16) return Fail(error, "pixel_stride must be in [1, 16]");
   if (!(min_depth_m >= 0.0)) return Fail(error, "min_depth_m must be >= 0");
@@ -247,6 +254,15 @@ const std::vector<Eigen::Vector3f>& PersonSegmenter::BandCluster(double low_m, d
     if (cell_label_[point_cell_[i]] == best) band_cluster_.push_back(band_points_[i]);
   }
   return band_cluster_;
+}
+
+const PersonPoints* PersonSegmenter::FindFor(const common::Observation& observation,
+                                             common::Estimate* estimate) {
+  const PersonPoints& person = Find(observation);
+  estimate->camera_index = std::max(0, person.camera_index);
+  if (person.found) return &person;
+  estimate->reason = person.reason;
+  return nullptr;
 }
 
 const PersonPoints& PersonSegmenter::Find(const common::Observation& observation) {

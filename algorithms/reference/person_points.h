@@ -28,6 +28,7 @@
 #include <Eigen/Core>
 
 #include "algorithms/common/camera.h"
+#include "algorithms/common/estimate.h"
 #include "algorithms/common/observation.h"
 #include "algorithms/common/option_fields.h"
 
@@ -80,6 +81,8 @@ struct PersonSegmenterOptions {
   double max_jump_m = 0.8;
 
   bool IsValid(std::string* error) const;
+  /// IsValid as the estimators embed these options: the message names "segmenter.FIELD".
+  bool IsValidAsMember(std::string* error) const;
   /// Field names as given here (the estimators prefix them with "segmenter.").
   std::vector<common::OptionField> Fields();
 };
@@ -115,6 +118,10 @@ class PersonSegmenter {
   /// Finds the person in `observation`; the result refers into this segmenter's buffers and is
   /// valid until the next call. Never throws: problems are `found = false` with a reason.
   const PersonPoints& Find(const common::Observation& observation);
+  /// Find, and the start every estimator built on it shares: estimate->camera_index is the
+  /// camera searched (0 when none), and when no person is found estimate->reason says why and
+  /// the result is nullptr.
+  const PersonPoints* FindFor(const common::Observation& observation, common::Estimate* estimate);
   /// The points of the person last found whose height above the floor is in [low_m, high_m]
   /// and that form the largest 8-connected part of that band on the floor grid: a slice of the
   /// torso without a chair's back or a table's edge that touch the person elsewhere. Valid

@@ -10,11 +10,7 @@
 namespace posebench::reference {
 
 bool TorsoPcaEstimator::Options::IsValid(std::string* error) const {
-  std::string e;
-  if (!segmenter.IsValid(&e)) {
-    if (error) *error = "segmenter." + e;
-    return false;
-  }
+  if (!segmenter.IsValidAsMember(error)) return false;
   if (!(band_low >= 0.0) || !(band_high > band_low) || !(band_high <= 1.0)) {
     if (error) *error = "need 0 <= band_low < band_high <= 1";
     return false;
@@ -55,12 +51,9 @@ void TorsoPcaEstimator::Reset() { segmenter_.Reset(); }
 
 common::Estimate TorsoPcaEstimator::Process(const common::Observation& observation) {
   common::Estimate estimate;
-  const PersonPoints& person = segmenter_.Find(observation);
-  estimate.camera_index = std::max(0, person.camera_index);
-  if (!person.found) {
-    estimate.reason = person.reason;
-    return estimate;
-  }
+  const PersonPoints* found = segmenter_.FindFor(observation, &estimate);
+  if (found == nullptr) return estimate;
+  const PersonPoints& person = *found;
 
   // Floor-plane (x, z) moments of the torso band, its largest connected part: a chair's back
   // behind a person who leans forward to sit down shares the band, not the torso.
