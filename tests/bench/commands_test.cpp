@@ -20,7 +20,6 @@ namespace fs = std::filesystem;
 
 fs::path TempDir(const std::string& name) { return testing::MakeTempDir("cli_" + name); }
 
-void WriteFile(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
 constexpr const char* kTiny = R"(
 name: tiny
@@ -50,7 +49,7 @@ TEST(CommandsTest, HelpAndUsageErrors) {
 
 TEST(CommandsTest, RenderWritesACompleteSequenceAtomically) {
   const fs::path dir = TempDir("render");
-  WriteFile(dir / "tiny.yaml", kTiny);
+  testing::WriteText(dir / "tiny.yaml", kTiny);
   const fs::path out = dir / "seq";
   ASSERT_EQ(RunCommandLine({"render", (dir / "tiny.yaml").string(), "--out", out.string(), "--quiet"}), 0);
   for (const char* f : {"manifest.json", "ground_truth.jsonl", "movie.avi", "contact_sheet.png",
@@ -102,10 +101,10 @@ TEST(CommandsTest, RenderWritesACompleteSequenceAtomically) {
 
 TEST(CommandsTest, BadScenarioFailsWithoutWritingAnything) {
   const fs::path dir = TempDir("bad");
-  WriteFile(dir / "bad.yaml", "frames: 3\npeople:\n  - preset: nobody\n");
+  testing::WriteText(dir / "bad.yaml", "frames: 3\npeople:\n  - preset: nobody\n");
   EXPECT_EQ(RunCommandLine({"render", (dir / "bad.yaml").string(), "--out", (dir / "seq").string(), "--quiet"}), 2);
   EXPECT_FALSE(fs::exists(dir / "seq"));
-  WriteFile(dir / "suite.yaml", "suite: s\nscenarios: [bad.yaml]\n");
+  testing::WriteText(dir / "suite.yaml", "suite: s\nscenarios: [bad.yaml]\n");
   EXPECT_EQ(RunCommandLine({"render", (dir / "suite.yaml").string(), "--out", (dir / "out").string(), "--quiet"}), 2);
   EXPECT_FALSE(fs::exists(dir / "out"));
   fs::remove_all(dir);

@@ -1,4 +1,4 @@
-// Small helpers the tests share: fresh temporary folders and whole-file reads.
+// Small helpers the tests share: fresh temporary folders and whole-file reads and writes.
 #pragma once
 
 #include <unistd.h>
@@ -26,6 +26,11 @@ inline std::string ReadText(const std::filesystem::path& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+/// Writes text to path, replacing it.
+inline void WriteText(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
 }
 
 }  // namespace posebench::testing

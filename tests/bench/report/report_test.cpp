@@ -20,6 +20,7 @@
 #include "bench/report/report_command.h"
 #include "bench/report/worst_frames.h"
 #include "bench/run_folder.h"
+#include "tests/testing/temp_dir.h"
 
 namespace posebench::bench::report {
 namespace {
@@ -29,17 +30,8 @@ using nlohmann::json;
 
 const fs::path kDataDir = fs::path(__FILE__).parent_path().parent_path() / "data";
 
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void WriteText(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
+using testing::ReadText;
+using testing::WriteText;
 
 // A fresh folder under the system temp dir, removed at the end of the test.
 class TempDir {
@@ -327,16 +319,16 @@ TEST(ReportTest, MalformedOrMissingInputsNameTheFile) {
   EXPECT_FALSE(fs::exists(dir.path() / "report")) << "nothing is left behind";
 
   // The command: exit 2 and the file named, for a missing and for a broken run folder.
-  testing::internal::CaptureStderr();
+  ::testing::internal::CaptureStderr();
   EXPECT_EQ(RunReport({(dir.path() / "nothing").string(), "--out", (dir.path() / "r").string()}), 2);
-  EXPECT_NE(testing::internal::GetCapturedStderr().find((dir.path() / "nothing").string()), std::string::npos);
+  EXPECT_NE(::testing::internal::GetCapturedStderr().find((dir.path() / "nothing").string()), std::string::npos);
   WriteText(run_path / "run.json", "{ not json");
-  testing::internal::CaptureStderr();
+  ::testing::internal::CaptureStderr();
   EXPECT_EQ(RunReport({run_path.string(), "--out", (dir.path() / "r").string()}), 2);
-  EXPECT_NE(testing::internal::GetCapturedStderr().find((run_path / "run.json").string()), std::string::npos);
-  testing::internal::CaptureStderr();
+  EXPECT_NE(::testing::internal::GetCapturedStderr().find((run_path / "run.json").string()), std::string::npos);
+  ::testing::internal::CaptureStderr();
   EXPECT_EQ(RunReport({run_path.string()}), 2);  // no --out
-  EXPECT_NE(testing::internal::GetCapturedStderr().find("--out"), std::string::npos);
+  EXPECT_NE(::testing::internal::GetCapturedStderr().find("--out"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir.path() / "r"));
 }
 
@@ -344,20 +336,20 @@ TEST(ReportTest, CommandWritesTheReport) {
   TempDir dir("command");
   const fs::path run_path = CopyFixtureRun(dir.path(), FixtureScenario());
   const fs::path out = dir.path() / "report";
-  testing::internal::CaptureStdout();
+  ::testing::internal::CaptureStdout();
   EXPECT_EQ(RunReport({run_path.string(), "--out", out.string(), "--worst", "1"}), 0);
-  EXPECT_NE(testing::internal::GetCapturedStdout().find("3 thumbnails"), std::string::npos);
+  EXPECT_NE(::testing::internal::GetCapturedStdout().find("3 thumbnails"), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "index.html"));
   EXPECT_TRUE(fs::exists(out / "summary.md"));
-  testing::internal::CaptureStderr();
+  ::testing::internal::CaptureStderr();
   EXPECT_EQ(RunReport({run_path.string(), "--out", out.string()}), 2) << "the folder exists";
-  EXPECT_NE(testing::internal::GetCapturedStderr().find("--overwrite"), std::string::npos);
-  testing::internal::CaptureStdout();
+  EXPECT_NE(::testing::internal::GetCapturedStderr().find("--overwrite"), std::string::npos);
+  ::testing::internal::CaptureStdout();
   EXPECT_EQ(RunReport({run_path.string(), "--out", out.string(), "--overwrite", "--worst", "0"}), 0);
-  EXPECT_NE(testing::internal::GetCapturedStdout().find("0 thumbnails"), std::string::npos);
-  testing::internal::CaptureStderr();
+  EXPECT_NE(::testing::internal::GetCapturedStdout().find("0 thumbnails"), std::string::npos);
+  ::testing::internal::CaptureStderr();
   EXPECT_EQ(RunReport({run_path.string(), "--out", out.string(), "--worst", "many"}), 2);
-  EXPECT_NE(testing::internal::GetCapturedStderr().find("--worst"), std::string::npos);
+  EXPECT_NE(::testing::internal::GetCapturedStderr().find("--worst"), std::string::npos);
 }
 
 // Opens the page in headless Chromium and reads back what the page's own check recorded
