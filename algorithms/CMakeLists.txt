@@ -7,6 +7,7 @@ add_library(posebench_common
   common/option_fields.cpp
   common/nearest_names.cpp
   common/person_segmenter.cpp
+  common/detections.cpp
 )
 target_include_directories(posebench_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(posebench_common PUBLIC Eigen3::Eigen ${OpenCV_LIBS})

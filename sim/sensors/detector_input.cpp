@@ -1,0 +1,46 @@
+#include "sim/sensors/detector_input.h"
+
+#include <cmath>
+#include <variant>
+
+#include "sim/ground_truth.h"
+
+namespace posebench::sim {
+
+PointView ViewPoint(const DetectorFrame& frame, int person_index, const Eigen::Vector3d& p_camera) {
+  PointView view;
+  const auto uv = common::Project(frame.model, p_camera);
+  if (!uv || !std::isfinite(uv->x()) || !std::isfinite(uv->y())) return view;
+  const long px = std::lround(uv->x()), py = std::lround(uv->y());
+  if (px < 0 || py < 0 || px >= common::Width(frame.model) || py >= common::Height(frame.model)) {
+    return view;
+  }
+  view.pixel_px = *uv;
+  view.visibility = PointVisibility::kVisible;
+  if (frame.depth_m.empty()) return view;
+  const int x = static_cast<int>(px), y = static_cast<int>(py);
+  const float d = frame.depth_m.at<float>(y, x);
+  if (d <= 0.0f) return view;
+  bool hidden = false;
+  if (std::holds_alternative<common::PinholeCamera>(frame.model)) {
+    hidden = d < p_camera.z() - kOcclusionToleranceM;
+  } else {
+    // Fish-eye depth is z along the optical axis; compare distances along the ray. Near 90
+    // degrees off-axis z says nothing: there only another person's pixel hides the point.
+    const double distance = p_camera.norm();
+    const double cos_axis = p_camera.z() / distance;
+    if (std::abs(cos_axis) < 0.05) {
+      const unsigned id = frame.person_id.empty() ? 0u : frame.person_id.at<std::uint8_t>(y, x);
+      hidden = id != 0u && id != static_cast<unsigned>(person_index + 1);
+    } else {
+      hidden = d / cos_axis < distance - kOcclusionToleranceM;
+    }
+  }
+  if (!hidden) return view;
+  const bool self = !frame.person_id.empty() &&
+                    frame.person_id.at<std::uint8_t>(y, x) == static_cast<unsigned>(person_index + 1);
+  view.visibility = self ? PointVisibility::kSelfHidden : PointVisibility::kHidden;
+  return view;
+}
+
+}  // namespace posebench::sim

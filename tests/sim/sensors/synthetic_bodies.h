@@ -1,0 +1,86 @@
+// Synthetic people for the detector tests (kinect_skeleton_test.cpp, openpose_body25_test.cpp):
+// a BodyHistory from common::ForwardKinematics on the Drillis-Contini skeleton, each person's
+// pose a function of the frame, seen from one fixed camera. No renderer, no World.
+#pragma once
+
+#include <functional>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "algorithms/common/anthropometry.h"
+#include "algorithms/common/skeleton.h"
+#include "sim/ground_truth.h"
+#include "sim/sensors/detector_input.h"
+#include "tests/testing/synthetic_depth.h"
+
+namespace posebench::sim::synthetic {
+
+using posebench::testing::LookAt;
+
+using PoseAt = std::function<common::BodyPose(int frame)>;
+
+/// Standing at floor position (x, z), facing heading yaw_world_rad (0 = world +Z).
+inline common::BodyPose StandingPose(double x_m, double z_m, double yaw_world_rad,
+                                     double height_m = 1.75) {
+  common::Anthropometry a;
+  a.height_m = height_m;
+  common::BodyPose pose;
+  pose.root_position_m = Eigen::Vector3d(x_m, common::RootHeight(a.Lengths()), z_m);
+  pose.root_rotation = Eigen::AngleAxisd(yaw_world_rad, Eigen::Vector3d::UnitY());
+  return pose;
+}
+
+class SyntheticBodies final : public BodyHistory {
+ public:
+  SyntheticBodies(std::vector<PoseAt> people, const Eigen::Isometry3d& T_world_camera,
+                  double height_m = 1.75)
+      : people_(std::move(people)), T_world_camera_(T_world_camera) {
+    common::Anthropometry a;
+    a.height_m = height_m;
+    model_ = common::MakeSkeleton(a.Lengths());
+  }
+
+  int NumPeople() const override { return static_cast<int>(people_.size()); }
+
+  BodySample Sample(int person, int frame) const override {
+    ++samples;
+    const common::SkeletonState state = common::ForwardKinematics(model_, people_[person](frame));
+    const Eigen::Isometry3d T_camera_world = T_world_camera_.inverse();
+    BodySample s;
+    for (int j = 0; j < common::kNumJoints; ++j) s.joints_camera_m[j] = T_camera_world * state.T_world_joint[j].translation();
+    for (int e = 0; e < common::kNumEndSites; ++e) s.end_sites_camera_m[e] = T_camera_world * state.end_site_world_m[e];
+    s.R_camera_head = T_camera_world.linear() * state.T_world_joint[common::Index(common::Joint::kSkullbase)].linear();
+    s.R_camera_torso = T_camera_world.linear() * state.T_world_joint[common::Index(common::Joint::kVc7)].linear();
+    s.torso_yaw_rad = YawRelativeToCamera(common::TorsoYawWorld(state),
+                                          state.Position(common::Joint::kHumanoidRoot),
+                                          T_world_camera_.translation());
+    return s;
+  }
+
+  /// How many samples were asked for (the memo's cost).
+  mutable long samples = 0;
+
+ private:
+  std::vector<PoseAt> people_;
+  Eigen::Isometry3d T_world_camera_;
+  common::SkeletonModel model_;
+};
+
+/// A detector frame of one camera at `frame` (no images: nothing occluded).
+inline DetectorFrame MakeFrame(const BodyHistory& bodies, const common::CameraModel& model,
+                               const Eigen::Isometry3d& T_world_camera, int frame,
+                               std::uint64_t seed = 7, double fps = 30.0) {
+  DetectorFrame f;
+  f.frame_index = frame;
+  f.fps = fps;
+  f.seed = seed;
+  f.camera_index = 0;
+  f.model = model;
+  f.T_world_camera = T_world_camera;
+  f.bodies = &bodies;
+  return f;
+}
+
+}  // namespace posebench::sim::synthetic
