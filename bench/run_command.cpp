@@ -292,7 +292,7 @@ class ReplayEstimator final : public common::Estimator {
   common::Inputs Needs() const override { return 0; }
   common::Outputs Gives() const override { return file_->outputs; }
   std::vector<std::pair<std::string, std::string>> OptionValues() const override { return {}; }
-  void Reset() override {}
+  void Reset(const common::Background&) override {}
   common::Estimate Process(const common::Observation& observation) override {
     const auto i = static_cast<std::size_t>(observation.frame_index);
     if (i < file_->frames.size() && file_->frames[i]) return *file_->frames[i];

@@ -135,7 +135,7 @@ bool RunSequence(FrameSource& source, const std::vector<EstimatorSpec>& specs,
     r.scorer = std::make_unique<SequenceScorer>(r.gives, options.scoring);
     r.frame_ms.reserve(static_cast<std::size_t>(result.frames));
     result.estimators.push_back(std::move(r));
-    e->Reset();
+    e->Reset(common::Background{});
     estimators.push_back(std::move(e));
   }
 

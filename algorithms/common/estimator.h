@@ -53,8 +53,9 @@ class Estimator {
   virtual Outputs Gives() const = 0;
   /// The options it runs with, by name, as text (for results and reports).
   virtual std::vector<std::pair<std::string, std::string>> OptionValues() const = 0;
-  /// Forgets everything learnt from earlier frames (a new sequence starts).
-  virtual void Reset() = 0;
+  /// Forgets everything learnt from earlier frames: a new sequence starts, and `background`
+  /// holds the empty-scene frames its cameras recorded before it (often none).
+  virtual void Reset(const Background& background) = 0;
   /// One frame. Frames of a sequence arrive in order; a failure is an Estimate with
   /// valid = false and its Failure (Estimate::Fail), never an exception.
   virtual Estimate Process(const Observation& observation) = 0;

@@ -13,6 +13,7 @@
 #include <opencv2/core.hpp>
 
 #include "algorithms/common/camera.h"
+#include "algorithms/common/detections.h"
 
 namespace posebench::common {
 
@@ -26,9 +27,30 @@ struct CameraObservation {
   Eigen::Isometry3d T_world_camera = Eigen::Isometry3d::Identity();
   cv::Mat bgr;      ///< CV_8UC3 colour, or empty when the camera gives none
   cv::Mat depth_m;  ///< CV_32F z-depth in metres, 0 = no measurement; empty without depth
+  /// What the camera's declared person detectors (scenario `detectors:`) said about this frame;
+  /// each channel is nullopt when the camera has no such detector.
+  Detections detections;
 
   bool HasDepth() const { return !depth_m.empty(); }
   bool IsFisheye() const { return std::holds_alternative<FisheyeCamera>(model); }
+};
+
+/// The scene without its people, before the sequence starts (a camera's `background_frames: N`
+/// in its scenario): what paper 004 subtracts and paper 002 learns its background from. Same
+/// sensor, same noise model, same calibration as the sequence's first frame.
+///
+/// Ownership: unlike Observation's, these images stay valid for the whole sequence (until the
+/// next Reset): an estimator may keep the Mats (shallow copies) without cloning.
+struct Background {
+  /// Per camera, in the sequence's camera order: its empty-scene frames, oldest first; an
+  /// empty list for a camera that asks for none. Empty altogether when no camera asks.
+  std::vector<std::vector<CameraObservation>> cameras;
+
+  /// The frames of camera `index`, or none.
+  const std::vector<CameraObservation>& Frames(std::size_t index) const {
+    static const std::vector<CameraObservation> kNone;
+    return index < cameras.size() ? cameras[index] : kNone;
+  }
 };
 
 struct Observation {

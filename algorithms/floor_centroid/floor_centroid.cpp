@@ -25,7 +25,7 @@ std::vector<common::OptionField> Options::Fields() {
 FloorCentroidEstimator::FloorCentroidEstimator(const Options& options)
     : DescribedEstimator(options), segmenter_(options.segmenter) {}
 
-void FloorCentroidEstimator::Reset() { segmenter_.Reset(); }
+void FloorCentroidEstimator::Reset(const common::Background&) { segmenter_.Reset(); }
 
 common::Estimate FloorCentroidEstimator::Process(const common::Observation& observation) {
   common::Estimate estimate;

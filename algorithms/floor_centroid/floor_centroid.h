@@ -41,7 +41,7 @@ class FloorCentroidEstimator final
   };
 
   explicit FloorCentroidEstimator(const Options& options);
-  void Reset() override;
+  void Reset(const common::Background& background) override;
   common::Estimate Process(const common::Observation& observation) override;
 
  private:

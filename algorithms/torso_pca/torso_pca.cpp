@@ -35,7 +35,7 @@ std::vector<common::OptionField> Options::Fields() {
 TorsoPcaEstimator::TorsoPcaEstimator(const Options& options)
     : DescribedEstimator(options), segmenter_(options.segmenter) {}
 
-void TorsoPcaEstimator::Reset() { segmenter_.Reset(); }
+void TorsoPcaEstimator::Reset(const common::Background&) { segmenter_.Reset(); }
 
 common::Estimate TorsoPcaEstimator::Process(const common::Observation& observation) {
   common::Estimate estimate;

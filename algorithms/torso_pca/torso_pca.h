@@ -42,7 +42,7 @@ class TorsoPcaEstimator final : public common::DescribedEstimator<TorsoPcaEstima
   };
 
   explicit TorsoPcaEstimator(const Options& options);
-  void Reset() override;
+  void Reset(const common::Background& background) override;
   common::Estimate Process(const common::Observation& observation) override;
 
  private:

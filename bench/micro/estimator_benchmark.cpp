@@ -105,7 +105,7 @@ void RunEstimator(benchmark::State& state, const std::string& name) {
   std::size_t i = 0;
   for (auto _ : state) {
     if (i == set->observations.size()) {
-      estimator->Reset();
+      estimator->Reset(common::Background{});
       i = 0;
     }
     common::Estimate estimate = estimator->Process(set->observations[i++]);

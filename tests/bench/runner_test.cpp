@@ -54,7 +54,7 @@ class NamesCamera final : public common::Estimator {
   common::Inputs Needs() const override { return 0; }
   common::Outputs Gives() const override { return static_cast<common::Outputs>(common::Output::kTorsoYaw); }
   std::vector<std::pair<std::string, std::string>> OptionValues() const override { return {}; }
-  void Reset() override {}
+  void Reset(const common::Background&) override {}
   common::Estimate Process(const common::Observation&) override {
     common::Estimate e;
     e.valid = true;

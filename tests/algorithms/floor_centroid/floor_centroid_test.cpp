@@ -36,7 +36,7 @@ TEST(FloorCentroidTest, FloorPositionIsTheCentroidOfTheVisibleSurface) {
 TEST(FloorCentroidTest, PostureFromTheTopHeight) {
   FloorCentroidEstimator estimator{FloorCentroidEstimator::Options{}};
   const auto posture_of = [&](const std::vector<Box>& boxes) {
-    estimator.Reset();
+    estimator.Reset(common::Background{});
     const auto e = estimator.Process(ObserveWithKinect(boxes));
     EXPECT_TRUE(e.valid) << common::FailureText(e);
     return e.posture.value_or(common::Posture::kStanding);

@@ -116,7 +116,7 @@ TEST(TorsoPcaTest, ResetForgetsTheTrackedPerson) {
   const auto tracked = estimator.Process(ObserveWithKinect(both));
   ASSERT_TRUE(tracked.valid);
   EXPECT_GT(*tracked.torso_yaw_rad, 0.0);  // still the far person, turned to their left
-  estimator.Reset();
+  estimator.Reset(common::Background{});
   const auto acquired = estimator.Process(ObserveWithKinect(both));
   ASSERT_TRUE(acquired.valid);
   EXPECT_LT(*acquired.torso_yaw_rad, 0.0);  // the nearest, turned to their right

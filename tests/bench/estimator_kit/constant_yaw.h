@@ -35,7 +35,7 @@ class ConstantYawEstimator final : public common::DescribedEstimator<ConstantYaw
   };
 
   explicit ConstantYawEstimator(const Options& options) : DescribedEstimator(options) {}
-  void Reset() override {}
+  void Reset(const common::Background&) override {}
   common::Estimate Process(const common::Observation&) override {
     common::Estimate estimate;
     estimate.valid = true;
