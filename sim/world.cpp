@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "algorithms/common/random.h"
 #include "algorithms/common/rotation.h"
@@ -64,12 +65,20 @@ struct World::Impl {
   std::vector<Camera> cameras;
   std::vector<DrawItem> items;  // reused every frame
   std::vector<common::SkeletonState> states;
+  /// Per camera, the exact render of the empty scene (RenderBackground), made on first use.
+  std::vector<std::optional<RenderedFrame>> background_exact;
 
   std::string Where(int line) const {
     return scenario.source_path + (line > 0 ? ":" + std::to_string(line) : "");
   }
   /// What a scenario may not do at any frame (see the definition).
   bool CheckGeometry(std::string* error) const;
+  /// Appends the props (room included) as they stand at time t to items.
+  void AddProps(double t);
+  /// The scene's light at time t, its shadow map centred on people_center (world, metres).
+  Lighting LightAt(double t, const Eigen::Vector3f& people_center) const;
+  /// Camera ci's noise on the exact images of cf, seeded by frame_seed: bgr and depth_m.
+  void ApplyCameraSensors(std::size_t ci, std::uint64_t frame_seed, CameraFrame* cf);
 };
 
 namespace {
@@ -235,6 +244,54 @@ bool World::Impl::CheckGeometry(std::string* error) const {
     }
   }
   return true;
+}
+
+void World::Impl::AddProps(double t) {
+  for (const Prop& p : props) {
+    DrawItem item;
+    item.mesh = p.mesh;
+    item.T_world_mesh = p.T_world_prop;
+    if (p.is_door) {
+      const float a = static_cast<float>(common::DegToRad(DoorAngleDeg(p.door_keys_deg, t)));
+      item.T_world_mesh = p.T_world_prop * p.hinge.T_body_door(a);
+    }
+    item.casts_shadow = p.casts_shadow;
+    items.push_back(item);
+  }
+}
+
+Lighting World::Impl::LightAt(double t, const Eigen::Vector3f& people_center) const {
+  const Scenario& s = scenario;
+  // Light, with scripted changes: each change ramps linearly to its scales.
+  double ambient_scale = 1.0, directional_scale = 1.0;
+  for (const LightChange& c : s.light.changes) {
+    if (t < c.time_s) continue;
+    const double u = c.ramp_s > 0 ? std::min(1.0, (t - c.time_s) / c.ramp_s) : 1.0;
+    ambient_scale += u * (c.ambient_scale - ambient_scale);
+    directional_scale += u * (c.directional_scale - directional_scale);
+  }
+  Lighting light;
+  light.ambient_rgb = (s.light.ambient_rgb * ambient_scale).cast<float>();
+  light.directional_rgb = (s.light.directional_rgb * directional_scale).cast<float>();
+  light.direction_to_light_world = s.light.direction_to_light.normalized().cast<float>();
+  light.shadow_center_world = Eigen::Vector3f(people_center.x(), 0.8f, people_center.z());
+  light.shadow_radius_m = 3.0f;
+  return light;
+}
+
+void World::Impl::ApplyCameraSensors(std::size_t ci, std::uint64_t frame_seed, CameraFrame* cf) {
+  const CameraSpec& spec = scenario.cameras[ci];
+  Camera& sensor = cameras[ci];
+  cf->exact.bgr.copyTo(cf->bgr);
+  common::Random rgb_rng(frame_seed, sensor.rgb_stream);
+  ApplyRgbNoise(sensor.rgb_noise, &rgb_rng, &cf->bgr);
+  if (spec.sensor.depth && std::holds_alternative<common::PinholeCamera>(spec.model)) {
+    cf->exact.depth_m.copyTo(cf->depth_m);
+    common::Random depth_rng(frame_seed, sensor.depth_stream);
+    sensor.depth_noise.Apply(std::get<common::PinholeCamera>(spec.model), &depth_rng, &cf->depth_m);
+  } else {
+    cf->depth_m.release();
+  }
 }
 
 World::World(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -434,31 +491,8 @@ void World::RenderExact(int index, WorldFrame* out) {
     w.items.push_back(item);
   }
 
-  for (const Impl::Prop& p : w.props) {
-    DrawItem item;
-    item.mesh = p.mesh;
-    item.T_world_mesh = p.T_world_prop;
-    if (p.is_door) {
-      const float a = static_cast<float>(common::DegToRad(DoorAngleDeg(p.door_keys_deg, t)));
-      item.T_world_mesh = p.T_world_prop * p.hinge.T_body_door(a);
-    }
-    item.casts_shadow = p.casts_shadow;
-    w.items.push_back(item);
-  }
-  // Light, with scripted changes: each change ramps linearly to its scales.
-  double ambient_scale = 1.0, directional_scale = 1.0;
-  for (const LightChange& c : s.light.changes) {
-    if (t < c.time_s) continue;
-    const double u = c.ramp_s > 0 ? std::min(1.0, (t - c.time_s) / c.ramp_s) : 1.0;
-    ambient_scale += u * (c.ambient_scale - ambient_scale);
-    directional_scale += u * (c.directional_scale - directional_scale);
-  }
-  Lighting light;
-  light.ambient_rgb = (s.light.ambient_rgb * ambient_scale).cast<float>();
-  light.directional_rgb = (s.light.directional_rgb * directional_scale).cast<float>();
-  light.direction_to_light_world = s.light.direction_to_light.normalized().cast<float>();
-  light.shadow_center_world = Eigen::Vector3f(people_center.x(), 0.8f, people_center.z());
-  light.shadow_radius_m = 3.0f;
+  w.AddProps(t);
+  const Lighting light = w.LightAt(t, people_center);
 
   for (std::size_t ci = 0; ci < s.cameras.size(); ++ci) {
     const CameraSpec& spec = s.cameras[ci];
@@ -486,18 +520,75 @@ void World::ApplySensors(WorldFrame* frame) {
   assert(frame->cameras.size() == s.cameras.size());
   const std::uint64_t frame_seed = FrameSeed(s.seed, frame->index);
   for (std::size_t ci = 0; ci < s.cameras.size(); ++ci) {
-    const CameraSpec& spec = s.cameras[ci];
-    CameraFrame& cf = frame->cameras[ci];
-    Impl::Camera& sensor = w.cameras[ci];
-    cf.exact.bgr.copyTo(cf.bgr);
-    common::Random rgb_rng(frame_seed, sensor.rgb_stream);
-    ApplyRgbNoise(sensor.rgb_noise, &rgb_rng, &cf.bgr);
-    if (spec.sensor.depth && std::holds_alternative<common::PinholeCamera>(spec.model)) {
-      cf.exact.depth_m.copyTo(cf.depth_m);
-      common::Random depth_rng(frame_seed, sensor.depth_stream);
-      sensor.depth_noise.Apply(std::get<common::PinholeCamera>(spec.model), &depth_rng, &cf.depth_m);
-    } else {
-      cf.depth_m.release();
+    w.ApplyCameraSensors(ci, frame_seed, &frame->cameras[ci]);
+  }
+}
+
+int World::NumBackgroundFrames(int camera) const {
+  const auto& cameras = impl_->scenario.cameras;
+  if (camera < 0 || camera >= static_cast<int>(cameras.size())) return 0;
+  return cameras[static_cast<std::size_t>(camera)].background_frames;
+}
+
+void World::RenderBackground(int camera, int k, CameraFrame* out) {
+  Impl& w = *impl_;
+  const Scenario& s = w.scenario;
+  assert(camera >= 0 && camera < static_cast<int>(s.cameras.size()));
+  assert(k >= 0 && k < NumBackgroundFrames(camera));
+  const auto ci = static_cast<std::size_t>(camera);
+  const CameraSpec& spec = s.cameras[ci];
+  constexpr double t = 0.0;
+  out->name = spec.name;
+  out->model = spec.model;
+  out->T_world_camera = CameraPoseAt(spec, t);
+  out->tilt_rad = TiltAt(spec, t);
+  w.background_exact.resize(s.cameras.size());
+  std::optional<RenderedFrame>& exact = w.background_exact[ci];
+  if (!exact) {
+    // The shadow map is centred where frame 0 centres it, so that the props' shadows fall on
+    // the same texels as in the sequence's frames (the people's own shadows are absent).
+    Eigen::Vector3f people_center = Eigen::Vector3f::Zero();
+    for (const Impl::Person& p : w.people) {
+      const common::BodyPose pose = ApplyPlacement(p.placement, p.motion->Sample(t));
+      people_center += common::ForwardKinematics(p.avatar.skeleton, pose)
+                           .Position(common::Joint::kHumanoidRoot)
+                           .cast<float>();
+    }
+    if (!w.people.empty()) people_center /= static_cast<float>(w.people.size());
+    w.items.clear();
+    w.AddProps(t);
+    exact.emplace();
+    w.renderer->Render(w.items, w.LightAt(t, people_center), spec.model, out->T_world_camera, &*exact);
+  }
+  exact->bgr.copyTo(out->exact.bgr);
+  exact->depth_m.copyTo(out->exact.depth_m);
+  exact->part_id.copyTo(out->exact.part_id);
+  exact->person_id.copyTo(out->exact.person_id);
+  // Frame index -(k + 1): FrameSeed multiplies the golden-ratio constant (odd, so a bijection
+  // modulo 2^64) by -k here and by f + 1 >= 1 for frame f, so no background frame shares a
+  // sequence frame's stream.
+  w.ApplyCameraSensors(ci, FrameSeed(s.seed, -(k + 1)), out);
+}
+
+void BackgroundOf(World* world, common::Background* out) {
+  out->cameras.clear();
+  const int num_cameras = static_cast<int>(world->scenario().cameras.size());
+  bool any = false;
+  for (int ci = 0; ci < num_cameras; ++ci) any = any || world->NumBackgroundFrames(ci) > 0;
+  if (!any) return;
+  out->cameras.resize(static_cast<std::size_t>(num_cameras));
+  CameraFrame frame;
+  for (int ci = 0; ci < num_cameras; ++ci) {
+    std::vector<common::CameraObservation>& list = out->cameras[static_cast<std::size_t>(ci)];
+    for (int k = 0; k < world->NumBackgroundFrames(ci); ++k) {
+      world->RenderBackground(ci, k, &frame);
+      common::CameraObservation o;
+      o.name = frame.name;
+      o.model = frame.model;
+      o.T_world_camera = frame.T_world_camera;
+      o.bgr = frame.bgr.clone();
+      if (!frame.depth_m.empty()) o.depth_m = frame.depth_m.clone();
+      list.push_back(std::move(o));
     }
   }
 }

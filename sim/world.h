@@ -49,6 +49,12 @@ struct WorldFrame {
 /// frame's buffers (valid while the frame is); `out` is reused across frames.
 void ObservationOf(const WorldFrame& frame, common::Observation* out);
 
+class World;
+/// Every camera's background frames (World::RenderBackground) as an estimator receives them at
+/// Reset: out->cameras has one list per camera when any camera asks for background frames, and
+/// is empty when none does. Each image owns its buffer (valid as long as out).
+void BackgroundOf(World* world, common::Background* out);
+
 class World {
  public:
   ~World();
@@ -77,6 +83,19 @@ class World {
   /// RenderExact never touches: one thread may run this on frame i while another renders
   /// frame i + 1 (never two ApplySensors at once).
   void ApplySensors(WorldFrame* frame);
+
+  /// How many empty-scene frames camera `camera` (scenario order) asks for (its
+  /// background_frames); 0 for none.
+  int NumBackgroundFrames(int camera) const;
+  /// Background frame `k` (0 <= k < NumBackgroundFrames(camera)) of camera `camera` into out,
+  /// reusing its buffers: the scene without its people (props, room and light as at t = 0, the
+  /// camera's pose and tilt at t = 0), exact images in out->exact (person_id all 0) and bgr /
+  /// depth_m through the camera's noise models. Frame k's noise stream is the one frame index
+  /// -(k + 1) would have: distinct from every sequence frame's and from every other background
+  /// frame's, and independent of N and of the order of calls. The exact image is rendered once
+  /// per camera and kept. Uses the renderer and the sensor models: not while RenderExact or
+  /// ApplySensors runs on another thread.
+  void RenderBackground(int camera, int k, CameraFrame* out);
 
  private:
   struct Impl;

@@ -208,6 +208,8 @@ CameraSpec ParseCamera(const YAML::Node& node, const std::string& file, const st
   }
   // Without depth there is no depth noise (the manifest records both).
   if (!c.sensor.depth) c.sensor.depth_noise = false;
+  // Empty-scene frames before the sequence (paper 004's background image, paper 002's model).
+  c.background_frames = m.Integer("background_frames", 0, 0, kMaxBackgroundFrames);
   m.Finish();
   return c;
 }

@@ -116,8 +116,15 @@ struct CameraSpec {
   std::vector<double> tilt_deg = {0.0};
   double tilt_hold_s = 1.0;
   SensorSpec sensor;
+  /// Frames of the empty scene (no people; props, room, light and this camera's pose as at
+  /// t = 0) through the same sensor noise, recorded before the sequence starts and handed to
+  /// estimators at Reset (common::Background). 0 = none; at most kMaxBackgroundFrames.
+  int background_frames = 0;
   int line = 0;
 };
+
+/// The most empty-scene frames a camera may ask for (40 s at 15 fps).
+inline constexpr int kMaxBackgroundFrames = 600;
 
 struct Scenario {
   std::string name;            ///< defaults to the file's stem
