@@ -46,6 +46,15 @@ int RenderScenarioToSequence(const std::string& command, const std::string& scen
     std::fprintf(stderr, "posebench %s: %s\n", cmd, error.c_str());
     return 2;
   }
+  {
+    // The empty scene comes first: its frames lead the hashes.
+    common::Background background;
+    sim::BackgroundOf(world.get(), &background);
+    if (!writer->WriteBackground(background, &error)) {
+      std::fprintf(stderr, "posebench %s: %s\n", cmd, error.c_str());
+      return kExitBadInput;
+    }
+  }
   ProgressBar bar(command + " " + scenario.name, frames, show_progress);
   const auto start = std::chrono::steady_clock::now();
   // Render on this thread and encode + write on another: the 2 cores overlap. Frames are

@@ -206,6 +206,12 @@ std::string SequenceReader::FramePath(const std::string& camera, const char* kin
   return (fs::path(dir_) / camera / kind / FrameFile(index, png ? "png" : "f32")).string();
 }
 
+std::string SequenceReader::BackgroundPath(const std::string& camera, const char* kind,
+                                           int k) const {
+  const bool png = std::string(kind) == "color";
+  return (fs::path(dir_) / camera / "background" / kind / FrameFile(k, png ? "png" : "f32")).string();
+}
+
 std::unique_ptr<SequenceReader> SequenceReader::Open(const std::string& dir, std::string* error) {
   std::error_code ec;
   if (!fs::exists(dir, ec)) {
@@ -307,6 +313,16 @@ std::unique_ptr<SequenceReader> SequenceReader::Open(const std::string& dir, std
     if (!SameModel(c.model, manifest_model)) {
       return fail(calibration,
                   "disagrees with the intrinsics of camera \"" + c.name + "\" in manifest.json");
+    }
+    if (cams[ci].contains("background_frames")) {
+      const std::string bkey = JsonKey(key, "background_frames");
+      if (!JsonInt(cams[ci]["background_frames"], bkey, &c.background_frames, &message))
+        return fail(manifest_path, message);
+      if (c.background_frames < 0 || c.background_frames > kMaxBackgroundFrames) {
+        return fail(manifest_path, bkey + ": expected a count in [0, " +
+                                       std::to_string(kMaxBackgroundFrames) + "], got " +
+                                       std::to_string(c.background_frames));
+      }
     }
     r->cameras_.push_back(std::move(c));
   }
@@ -423,7 +439,17 @@ std::unique_ptr<SequenceReader> SequenceReader::Open(const std::string& dir, std
     r->gt_.clear();  // getline stopped at the end
   }
 
-  // Every frame's files, so that a truncated copy fails now rather than in the middle of a run.
+  // Every frame's files, so that a truncated copy fails now rather than in the middle of a run:
+  // the background frames first, then the sequence's.
+  for (const SequenceCamera& c : r->cameras_) {
+    const std::uintmax_t depth_bytes =
+        4u * static_cast<std::uintmax_t>(common::Width(c.model)) * common::Height(c.model);
+    for (int k = 0; k < c.background_frames; ++k) {
+      if (!CheckFile(r->BackgroundPath(c.name, "color", k), 0, error)) return nullptr;
+      if (c.depth && !CheckFile(r->BackgroundPath(c.name, "depth_m", k), depth_bytes, error))
+        return nullptr;
+    }
+  }
   for (int i = 0; i < frames; ++i) {
     for (const SequenceCamera& c : r->cameras_) {
       const std::uintmax_t depth_bytes =
@@ -534,8 +560,37 @@ bool SequenceReader::ReadFrame(int index, bool truth, WorldFrame* out, std::stri
   return true;
 }
 
+bool SequenceReader::ReadBackground(common::Background* out, std::string* error) {
+  out->cameras.clear();
+  bool any = false;
+  for (const SequenceCamera& c : cameras_) any = any || c.background_frames > 0;
+  if (!any) return true;
+  out->cameras.resize(cameras_.size());
+  for (std::size_t ci = 0; ci < cameras_.size(); ++ci) {
+    const SequenceCamera& sc = cameras_[ci];
+    const cv::Size size(common::Width(sc.model), common::Height(sc.model));
+    for (int k = 0; k < sc.background_frames; ++k) {
+      common::CameraObservation o;
+      o.name = sc.name;
+      o.model = sc.model;
+      // The empty scene is recorded from the pose the camera has at t = 0 (frame 0's).
+      if (!frames_.empty()) o.T_world_camera = frames_.front().T_world_camera[ci];
+      if (!ReadPng(BackgroundPath(sc.name, "color", k), CV_8UC3, size, &o.bgr, error)) return false;
+      if (sc.depth && !ReadRawF32(BackgroundPath(sc.name, "depth_m", k), size, &o.depth_m, error))
+        return false;
+      out->cameras[ci].push_back(std::move(o));
+    }
+  }
+  return true;
+}
+
 bool SequenceReader::ComputeObservationHash(std::string* hash, std::string* error) {
   Sha256 sha;
+  {
+    common::Background background;
+    if (!ReadBackground(&background, error)) return false;
+    HashBackground(background, &sha);
+  }
   WorldFrame frame;
   for (int i = 0; i < NumFrames(); ++i) {
     if (!ReadFrame(i, /*truth=*/false, &frame, error)) return false;

@@ -31,6 +31,9 @@ struct SequenceCamera {
   std::string name;
   common::CameraModel model;  ///< from <camera>/calibration.yaml
   bool depth = false;         ///< the camera gives depth (depth_m/ and depth_mm/ exist)
+  /// Empty-scene frames in <camera>/background/ (manifest cameras[i].background_frames; 0
+  /// when the manifest has none, as in sequences written before they existed).
+  int background_frames = 0;
 };
 
 class SequenceReader {
@@ -64,9 +67,14 @@ class SequenceReader {
   /// and so is exact.
   bool Read(int index, WorldFrame* out, std::string* error);
 
-  /// Reads every frame's observation and hashes it as the writer does (HashFrameObservation):
-  /// equal to the hash of the same frames rendered live, and to observation_hash() unless a
-  /// file was changed after writing.
+  /// Reads every camera's background frames (the empty scene before the sequence) into out as
+  /// World's BackgroundOf gives them live: name, model, T_world_camera (frame 0's pose), bgr
+  /// and depth_m, each Mat its own buffer; out->cameras is empty when no camera has any.
+  bool ReadBackground(common::Background* out, std::string* error);
+
+  /// Reads the background and every frame's observation and hashes them as the writer does
+  /// (HashBackground, then HashFrameObservation per frame): equal to the hash of the same
+  /// frames rendered live, and to observation_hash() unless a file was changed after writing.
   bool ComputeObservationHash(std::string* hash, std::string* error);
 
  private:
@@ -81,6 +89,8 @@ class SequenceReader {
   bool ReadPng(const std::string& path, int type, const cv::Size& size, cv::Mat* out,
                std::string* error);
   std::string FramePath(const std::string& camera, const char* kind, int index) const;
+  /// <camera>/background/<kind>/NNNNNN.(png|f32).
+  std::string BackgroundPath(const std::string& camera, const char* kind, int k) const;
 
   std::string dir_;
   std::string scenario_name_;

@@ -98,6 +98,12 @@ void HashFrameObservation(const WorldFrame& frame, Sha256* sha) {
   for (const CameraFrame& c : frame.cameras) HashCameraObservation(c.bgr, c.depth_m, sha);
 }
 
+void HashBackground(const common::Background& background, Sha256* sha) {
+  for (const auto& frames : background.cameras) {
+    for (const common::CameraObservation& c : frames) HashCameraObservation(c.bgr, c.depth_m, sha);
+  }
+}
+
 std::string CameraPosesLine(const WorldFrame& frame) {
   // Full precision, unlike the ground truth's 1e-6: an estimator reading the sequence back must
   // see bit for bit the extrinsics and timestamps it would see live. nlohmann writes the
@@ -157,8 +163,13 @@ std::uint64_t EstimatedSequenceBytes(const Scenario& scenario, const SequenceWri
     if (c.sensor.depth) per_frame += pixels * (2 * 0.5 + 4) + (options.ground_truth ? pixels * 4 : 0.0);
     if (options.ground_truth) per_frame += pixels * 2 * 0.1;
   }
+  double background = 0.0;  // colour and depth, no truth
+  for (const auto& c : scenario.cameras) {
+    const double pixels = std::visit([](const auto& m) { return static_cast<double>(m.width_px) * m.height_px; }, c.model);
+    background += c.background_frames * (pixels * 3 * 0.7 + (c.sensor.depth ? pixels * (2 * 0.5 + 4) : 0.0));
+  }
   if (options.movie) per_frame += options.movie_size.area() * 3 * 0.1;  // MJPEG
-  return static_cast<std::uint64_t>(per_frame * std::max(scenario.frames, 0)) + (1u << 20);
+  return static_cast<std::uint64_t>(per_frame * std::max(scenario.frames, 0) + background) + (1u << 20);
 }
 
 std::unique_ptr<SequenceWriter> SequenceWriter::Open(const std::string& dir,
@@ -185,6 +196,7 @@ std::unique_ptr<SequenceWriter> SequenceWriter::Open(const std::string& dir,
   w->tmp_dir_ = w->folder_->staging_path();
   w->scenario_ = scenario;
   w->options_ = options;
+  w->background_frames_.assign(scenario.cameras.size(), 0);
   std::error_code ec;
   for (const auto& c : scenario.cameras) {
     for (const char* sub : {"color", "depth_mm", "depth_m", "truth_depth_m", "part_id", "person_id"}) {
@@ -230,6 +242,70 @@ void DrawSkeleton(const PersonView& view, double scale, cv::Mat* image) {
     const cv::Scalar color = view.visible[j] ? cv::Scalar(60, 255, 60) : cv::Scalar(60, 60, 255);
     cv::circle(*image, pt(j), 2, color, cv::FILLED, cv::LINE_AA);
   }
+}
+
+bool SequenceWriter::WriteBackground(const common::Background& background, std::string* error) {
+  if (background_written_ || frames_written_ > 0) {
+    *error = "SequenceWriter: the background frames go once, before the first frame";
+    return false;
+  }
+  const std::size_t num_cameras = scenario_.cameras.size();
+  if (!background.cameras.empty() && background.cameras.size() != num_cameras) {
+    *error = "SequenceWriter: background frames for " + std::to_string(background.cameras.size()) +
+             " camera(s); the scenario has " + std::to_string(num_cameras);
+    return false;
+  }
+  // Everything checked before anything is written or hashed.
+  for (std::size_t ci = 0; ci < num_cameras; ++ci) {
+    const CameraSpec& spec = scenario_.cameras[ci];
+    const std::vector<common::CameraObservation>& frames = background.Frames(ci);
+    const std::string which = "SequenceWriter: camera '" + spec.name + "': ";
+    if (static_cast<int>(frames.size()) != spec.background_frames) {
+      *error = which + std::to_string(frames.size()) + " background frame(s); the scenario asks for " +
+               std::to_string(spec.background_frames);
+      return false;
+    }
+    const cv::Size size(common::Width(spec.model), common::Height(spec.model));
+    for (const common::CameraObservation& o : frames) {
+      if (o.bgr.type() != CV_8UC3 || o.bgr.size() != size || o.depth_m.empty() == spec.sensor.depth ||
+          (!o.depth_m.empty() && (o.depth_m.type() != CV_32F || o.depth_m.size() != size))) {
+        *error = which + "a background frame is not the camera's colour" +
+                 std::string(spec.sensor.depth ? " and depth" : "") + " image size";
+        return false;
+      }
+    }
+  }
+  background_written_ = true;
+  const fs::path root(tmp_dir_);
+  for (std::size_t ci = 0; ci < num_cameras; ++ci) {
+    const std::vector<common::CameraObservation>& frames = background.Frames(ci);
+    if (frames.empty()) continue;
+    const fs::path dir = root / scenario_.cameras[ci].name / "background";
+    std::error_code ec;
+    for (const char* sub : {"color", "depth_mm", "depth_m"}) {
+      if (std::string(sub) != "color" && frames.front().depth_m.empty()) continue;
+      fs::create_directories(dir / sub, ec);
+      if (ec) {
+        *error = (dir / sub).string() + ": cannot create: " + ec.message();
+        return false;
+      }
+    }
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+      const common::CameraObservation& o = frames[k];
+      const int index = static_cast<int>(k);
+      HashCameraObservation(o.bgr, o.depth_m, &observation_sha_);
+      HashCameraObservation(o.bgr, o.depth_m, &sha_);
+      if (!WritePng(dir / "color" / FrameName(index, "png"), o.bgr, options_.png_compression, error)) return false;
+      if (!o.depth_m.empty()) {
+        cv::Mat mm;
+        o.depth_m.convertTo(mm, CV_16U, 1000.0);  // saturates beyond 65.535 m
+        if (!WritePng(dir / "depth_mm" / FrameName(index, "png"), mm, options_.png_compression, error)) return false;
+        if (!WriteRaw(dir / "depth_m" / FrameName(index, "f32"), o.depth_m, error)) return false;
+      }
+    }
+    background_frames_[ci] = static_cast<int>(frames.size());
+  }
+  return true;
 }
 
 bool SequenceWriter::Write(const WorldFrame& frame, std::string* error) {
@@ -336,12 +412,14 @@ bool SequenceWriter::Finish(std::string* error) {
     if (!WritePng(root / "contact_sheet.png", sheet, 3, error)) return false;
   }
   nlohmann::json cams = nlohmann::json::array();
-  for (const auto& c : scenario_.cameras) {
+  for (std::size_t ci = 0; ci < scenario_.cameras.size(); ++ci) {
+    const CameraSpec& c = scenario_.cameras[ci];
     cams.push_back(nlohmann::json{{"name", c.name},
                                   {"intrinsics", CameraToJson(c.model)},
                                   {"depth", c.sensor.depth},
                                   {"depth_noise", c.sensor.depth_noise},
-                                  {"rgb_noise", c.sensor.rgb_noise}});
+                                  {"rgb_noise", c.sensor.rgb_noise},
+                                  {"background_frames", background_frames_[ci]}});
   }
   nlohmann::json manifest = {
       {"schema", "posebench.sequence/1"},

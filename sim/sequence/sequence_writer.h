@@ -15,6 +15,12 @@
 //   DIR/<camera>/depth_m/NNNNNN.f32      raw float32 little-endian metres, row-major, W*H
 //   DIR/<camera>/truth_depth_m/NNNNNN.f32  exact depth (ground truth)
 //   DIR/<camera>/part_id/NNNNNN.png, person_id/NNNNNN.png   8-bit labels (ground truth)
+//   DIR/<camera>/background/color/NNNNNN.png     the camera's empty-scene frames (scenario
+//   DIR/<camera>/background/depth_mm/NNNNNN.png  background_frames: N; World::RenderBackground),
+//   DIR/<camera>/background/depth_m/NNNNNN.f32   k = 0..N-1, in the frames' formats; depth only
+//                                for a depth camera, no ground-truth images (no one is in them),
+//                                and no background/ folder at all when N = 0. The manifest's
+//                                cameras[i].background_frames gives N (0 when absent).
 //   DIR/movie.avi                Poser-style movie of the first camera, true skeleton drawn
 //                                (only with ground truth)
 //   DIR/contact_sheet.png        thumbnails of evenly spaced frames
@@ -22,10 +28,13 @@
 // The folder appears whole or not at all: everything is written to a temporary sibling and
 // renamed at Finish(); a writer destroyed before Finish() removes its temporary folder.
 //
-// The sequence hash is SHA-256 over, per frame and camera in order, the raw bytes of colour,
-// depth, exact depth and label images, then the frame's ground-truth line; it does not depend
-// on the PNG encoder. The observation hash covers only what an estimator sees: per frame and
-// camera in order, HashCameraObservation. Without ground truth (posebench export) the two are
+// The sequence hash is SHA-256 over, first, the background frames (per camera in order, per
+// k, HashCameraObservation: colour then depth), then, per frame and camera in order, the raw
+// bytes of colour, depth, exact depth and label images, then the frame's ground-truth line; it
+// does not depend on the PNG encoder. The observation hash covers only what an estimator sees:
+// the background frames as above (HashBackground), then per frame and camera in order,
+// HashCameraObservation. A sequence without background frames hashes exactly as it did before
+// they existed. Without ground truth (posebench export) the two are
 // equal; the manifest records both, so that estimates made on an export can be matched with a
 // live render of the same scenario.
 #pragma once
@@ -75,6 +84,11 @@ class SequenceWriter {
   static std::unique_ptr<SequenceWriter> Open(const std::string& dir, const Scenario& scenario,
                                               const SequenceWriterOptions& options,
                                               std::string* error);
+  /// Writes the empty-scene frames (World's BackgroundOf): one list per scenario camera, or an
+  /// empty Background for none. At most once, and before the first Write (they come first in
+  /// the hashes); each camera's list must hold its scenario background_frames frames, of the
+  /// camera's size and with depth exactly when the camera gives depth.
+  bool WriteBackground(const common::Background& background, std::string* error);
   bool Write(const WorldFrame& frame, std::string* error);
   /// Writes the manifest, closes the movie and moves the folder into place.
   bool Finish(std::string* error);
@@ -92,6 +106,8 @@ class SequenceWriter {
   Sha256 observation_sha_;
   std::string hash_, observation_hash_;
   int frames_written_ = 0;
+  bool background_written_ = false;
+  std::vector<int> background_frames_;  ///< per camera, as written (0 until WriteBackground)
   bool finished_ = false;
   cv::VideoWriter movie_;
   std::vector<cv::Mat> thumbnails_;
@@ -105,6 +121,9 @@ class SequenceWriter {
 void HashCameraObservation(const cv::Mat& bgr, const cv::Mat& depth_m, Sha256* sha);
 /// HashCameraObservation for each camera of the frame, in order.
 void HashFrameObservation(const WorldFrame& frame, Sha256* sha);
+/// HashCameraObservation for each background frame, per camera in order, oldest first; adds
+/// nothing for an empty Background. The observation hash starts with it.
+void HashBackground(const common::Background& background, Sha256* sha);
 /// The frame's line of cameras.jsonl (without the newline): time and every camera's pose,
 /// at full precision so that a sequence read back gives the live values bit for bit.
 std::string CameraPosesLine(const WorldFrame& frame);
