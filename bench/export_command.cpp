@@ -16,7 +16,8 @@ constexpr const char* kExportHelp = R"(usage: posebench export SCENARIO|SUITE DI
 Renders every frame of the scenario (or of each scenario in a suite, into DIR/<name>) and
 writes only what a robot's sensors give: colour PNGs, depth (16-bit millimetre PNGs and raw
 float32 metres), each camera's calibration.yaml and cameras.jsonl (every camera's pose per
-frame). There is no ground truth in the folder and no skeleton on the movie. A method outside
+frame), and the empty-scene frames of cameras with background_frames (<camera>/background/).
+There is no ground truth in the folder and no skeleton on the movie. A method outside
 posebench reads it, writes its estimates as JSON lines, and `posebench eval` scores them; the
 folder and the estimates format are documented in bench/PROTOCOL.md.
 
