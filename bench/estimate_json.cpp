@@ -58,24 +58,46 @@ bool ValidEstimatorName(const std::string& name) {
   return true;
 }
 
-/// The frame-line keys and the output each needs (nullopt: always allowed).
+/// The keys of a frame line and of a person object, and the output each needs (nullopt:
+/// always allowed). A line holds one person's keys at its top level, or a "people" list of
+/// person objects.
 struct LineKey {
   const char* name;
   std::optional<Output> output;
 };
-constexpr LineKey kLineKeys[] = {
+constexpr LineKey kFrameKeys[] = {
     {"frame", std::nullopt},
     {"valid", std::nullopt},
     {"reason", std::nullopt},
+    {"people", std::nullopt},
+    {"blobs", Output::kBlobs},
+};
+constexpr LineKey kPersonKeys[] = {
+    {"track_id", std::nullopt},
     {"camera", std::nullopt},
+    {"head_px", std::nullopt},
     {"torso_yaw_deg", Output::kTorsoYaw},
     {"head_yaw_deg", Output::kHeadYaw},
     {"joints_world_m", Output::kJoints},
     {"dof_deg", Output::kJointAngles},
     {"floor_xz_m", Output::kFloorPosition},
     {"posture", Output::kPosture},
-    {"blobs", Output::kBlobs},
 };
+
+const LineKey* FindKey(const std::string& name, const LineKey* begin, const LineKey* end) {
+  for (const LineKey* k = begin; k != end; ++k) {
+    if (name == k->name) return k;
+  }
+  return nullptr;
+}
+
+std::string KeyList(std::initializer_list<std::pair<const LineKey*, const LineKey*>> ranges) {
+  std::string list;
+  for (const auto& [begin, end] : ranges) {
+    for (const LineKey* k = begin; k != end; ++k) list += std::string(list.empty() ? "" : ", ") + k->name;
+  }
+  return list;
+}
 
 // A reason as the protocol writes it: a failure's name ("no person found"), optionally with
 // this frame's detail in parentheses ("no person found (3 objects)"); any other text is
@@ -210,9 +232,11 @@ bool EstimatesHeaderFromJson(const json& header, std::string* estimator, common:
   return true;
 }
 
-bool EstimateToJson(int frame, const common::Estimate& e, common::Outputs outputs,
-                    ordered_json* out, std::string* error) {
-  const std::string at = "frame " + std::to_string(frame) + ": ";
+namespace {
+
+// One person's keys into *out (a line's top level, or an object of its "people").
+bool PersonToJson(const common::PersonEstimate& e, common::Outputs outputs, const std::string& at,
+                  bool with_track_id, ordered_json* out, std::string* error) {
   const auto declared = [&](Output o, const char* field) {
     if (common::Has(outputs, o)) return true;
     *error = at + field + " is set but \"" + common::OutputName(o) +
@@ -228,14 +252,15 @@ bool EstimateToJson(int frame, const common::Estimate& e, common::Outputs output
     *rounded = Round6(value);
     return true;
   };
-  ordered_json line;
-  line["frame"] = frame;
-  line["valid"] = e.valid;
-  if (!e.valid && (e.failure != common::Failure::kUnspecified || !e.failure_detail.empty())) {
-    line["reason"] = common::FailureText(e.failure, e.failure_detail);
-  }
+  ordered_json& line = *out;
+  if (with_track_id) line["track_id"] = e.track_id;
   line["camera"] = e.camera_index;
   double v = 0.0;
+  if (e.head_px) {
+    double x = 0.0, y = 0.0;
+    if (!finite(e.head_px->x(), "head_px", &x) || !finite(e.head_px->y(), "head_px", &y)) return false;
+    line["head_px"] = ordered_json::array({x, y});
+  }
   if (e.torso_yaw_rad) {
     if (!declared(Output::kTorsoYaw, "torso_yaw_rad") ||
         !finite(common::RadToDeg(*e.torso_yaw_rad), "torso_yaw_rad", &v)) {
@@ -285,18 +310,55 @@ bool EstimateToJson(int frame, const common::Estimate& e, common::Outputs output
     if (!declared(Output::kPosture, "posture")) return false;
     line["posture"] = common::PostureName(*e.posture);
   }
-  if (!e.blobs.empty() && !declared(Output::kBlobs, "blobs")) return false;
+  return true;
+}
+
+}  // namespace
+
+bool EstimateToJson(int frame, const common::Estimate& e, common::Outputs outputs,
+                    ordered_json* out, std::string* error) {
+  const std::string at = "frame " + std::to_string(frame) + ": ";
+  ordered_json line;
+  line["frame"] = frame;
+  line["valid"] = e.valid;
+  if (!e.valid && (e.failure != common::Failure::kUnspecified || !e.failure_detail.empty())) {
+    line["reason"] = common::FailureText(e.failure, e.failure_detail);
+  }
+  // One untracked person at the top level, as a single-person method writes it; else a list.
+  const bool single = e.people.size() == 1 && e.people.front().track_id == 0;
+  if (single) {
+    if (!PersonToJson(e.people.front(), outputs, at, false, &line, error)) return false;
+  } else if (e.valid || !e.people.empty()) {
+    ordered_json people = ordered_json::array();
+    for (std::size_t i = 0; i < e.people.size(); ++i) {
+      ordered_json person;
+      if (!PersonToJson(e.people[i], outputs, at + "person " + std::to_string(i) + ": ", true, &person, error)) {
+        return false;
+      }
+      people.push_back(std::move(person));
+    }
+    line["people"] = std::move(people);
+  }
+  if (!e.blobs.empty() && !common::Has(outputs, Output::kBlobs)) {
+    *error = at + "blobs is set but \"blobs\" is not among the declared outputs";
+    return false;
+  }
   if (common::Has(outputs, Output::kBlobs)) {
+    const auto finite = [&](double value, double* rounded) {
+      if (!std::isfinite(value)) {
+        *error = at + "blobs centre_px: not a finite number";
+        return false;
+      }
+      *rounded = Round6(value);
+      return true;
+    };
     ordered_json blobs = ordered_json::array();
     for (const common::TrackedBlob& b : e.blobs) {
       ordered_json blob;
       blob["track_id"] = b.track_id;
       blob["camera"] = b.camera_index;
       double x = 0.0, y = 0.0;
-      if (!finite(b.centre_px.x(), "blobs centre_px", &x) ||
-          !finite(b.centre_px.y(), "blobs centre_px", &y)) {
-        return false;
-      }
+      if (!finite(b.centre_px.x(), &x) || !finite(b.centre_px.y(), &y)) return false;
       blob["centre_px"] = ordered_json::array({x, y});
       blob["class"] = common::BlobClassName(b.blob_class);
       blobs.push_back(blob);
@@ -307,28 +369,104 @@ bool EstimateToJson(int frame, const common::Estimate& e, common::Outputs output
   return true;
 }
 
+namespace {
+
+// One person's keys (checked against kPersonKeys by the caller) from `object`; `prefix` is the
+// key path for messages ("" at the top level, "people[1]." in a list).
+bool PersonFromJson(const json& object, const std::string& prefix, common::PersonEstimate* out,
+                    std::string* error) {
+  const auto key = [&](const char* name) { return prefix + name; };
+  if (object.contains("track_id") && !JsonInt(object["track_id"], key("track_id"), &out->track_id, error)) return false;
+  if (object.contains("camera")) {
+    if (!JsonInt(object["camera"], key("camera"), &out->camera_index, error)) return false;
+    if (out->camera_index < 0) return JsonFail(key("camera"), "a camera index >= 0", object["camera"], error);
+  }
+  if (object.contains("head_px")) {
+    double xy[2];
+    if (!JsonNumbers(object["head_px"], key("head_px"), 2, xy, error)) return false;
+    out->head_px = Eigen::Vector2d(xy[0], xy[1]);
+  }
+  double rad = 0.0;
+  if (object.contains("torso_yaw_deg")) {
+    if (!Deg(object["torso_yaw_deg"], key("torso_yaw_deg"), &rad, error)) return false;
+    out->torso_yaw_rad = rad;
+  }
+  if (object.contains("head_yaw_deg")) {
+    if (!Deg(object["head_yaw_deg"], key("head_yaw_deg"), &rad, error)) return false;
+    out->head_yaw_rad = rad;
+  }
+  if (object.contains("joints_world_m")) {
+    std::array<Eigen::Vector3d, common::kNumJoints> joints;
+    if (!AllNames(
+            object["joints_world_m"], key("joints_world_m"), common::kNumJoints, JointNameOf,
+            "H-anim joints",
+            [&](const json& v, const std::string& k, int j) {
+              return sim::JsonVector<3>(v, k, &joints[j], error);
+            },
+            error)) {
+      return false;
+    }
+    out->joints_world_m = joints;
+  }
+  if (object.contains("dof_deg")) {
+    std::array<double, common::kNumArticulatedDof> dof{};
+    if (!AllNames(
+            object["dof_deg"], key("dof_deg"), common::kNumArticulatedDof, DofNameOf, "articulated DOF",
+            [&](const json& v, const std::string& k, int d) {
+              double deg = 0.0;
+              if (!JsonNumber(v, k, &deg, error)) return false;
+              dof[d] = common::DegToRad(deg);
+              return true;
+            },
+            error)) {
+      return false;
+    }
+    out->dof_rad = dof;
+  }
+  if (object.contains("floor_xz_m")) {
+    double xz[2];
+    if (!JsonNumbers(object["floor_xz_m"], key("floor_xz_m"), 2, xz, error)) return false;
+    out->floor_position_world_m = Eigen::Vector3d(xz[0], 0.0, xz[1]);
+  }
+  if (object.contains("posture")) {
+    const json& p = object["posture"];
+    const auto posture = p.is_string() ? common::PostureFromName(p.get<std::string>()) : std::nullopt;
+    if (!posture) return JsonFail(key("posture"), "\"standing\", \"sitting\" or \"lying\"", p, error);
+    out->posture = *posture;
+  }
+  return true;
+}
+
+// Unknown keys, and keys of outputs the header does not declare, are errors.
+bool CheckKeys(const json& object, const std::string& prefix, bool frame_level, common::Outputs outputs,
+               std::string* error) {
+  for (const auto& item : object.items()) {
+    const LineKey* key = FindKey(item.key(), std::begin(kPersonKeys), std::end(kPersonKeys));
+    if (!key && frame_level) key = FindKey(item.key(), std::begin(kFrameKeys), std::end(kFrameKeys));
+    if (!key) {
+      const std::string list = frame_level ? KeyList({{std::begin(kFrameKeys), std::end(kFrameKeys)},
+                                                      {std::begin(kPersonKeys), std::end(kPersonKeys)}})
+                                           : KeyList({{std::begin(kPersonKeys), std::end(kPersonKeys)}});
+      *error = prefix + item.key() + ": unknown key (expected one of: " + list + ")";
+      return false;
+    }
+    if (key->output && !common::Has(outputs, *key->output)) {
+      *error = prefix + item.key() + ": \"" + common::OutputName(*key->output) +
+               "\" is not among the header's outputs (declare it there, or leave the key out)";
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 bool EstimateFromJson(const json& line, common::Outputs outputs, int* frame, common::Estimate* out,
                       std::string* error) {
   *out = common::Estimate();
   out->valid = true;
   if (!line.is_object()) return JsonFail("line", "an object", line, error);
-  for (const auto& item : line.items()) {
-    const LineKey* key = nullptr;
-    for (const LineKey& k : kLineKeys) {
-      if (item.key() == k.name) key = &k;
-    }
-    if (!key) {
-      std::string list;
-      for (const LineKey& k : kLineKeys) list += std::string(list.empty() ? "" : ", ") + k.name;
-      *error = item.key() + ": unknown key (expected one of: " + list + ")";
-      return false;
-    }
-    if (key->output && !common::Has(outputs, *key->output)) {
-      *error = item.key() + ": \"" + common::OutputName(*key->output) +
-               "\" is not among the header's outputs (declare it there, or leave the key out)";
-      return false;
-    }
-  }
+  if (!CheckKeys(line, "", true, outputs, error)) return false;
   const auto frame_it = line.find("frame");
   if (frame_it == line.end()) {
     *error = "frame: missing (every line after the header names its frame)";
@@ -341,59 +479,27 @@ bool EstimateFromJson(const json& line, common::Outputs outputs, int* frame, com
     if (!JsonString(line["reason"], "reason", &reason, error)) return false;
     ReadFailure(reason, out);
   }
-  if (line.contains("camera")) {
-    if (!JsonInt(line["camera"], "camera", &out->camera_index, error)) return false;
-    if (out->camera_index < 0)
-      return JsonFail("camera", "a camera index >= 0", line["camera"], error);
-  }
-  double rad = 0.0;
-  if (line.contains("torso_yaw_deg")) {
-    if (!Deg(line["torso_yaw_deg"], "torso_yaw_deg", &rad, error)) return false;
-    out->torso_yaw_rad = rad;
-  }
-  if (line.contains("head_yaw_deg")) {
-    if (!Deg(line["head_yaw_deg"], "head_yaw_deg", &rad, error)) return false;
-    out->head_yaw_rad = rad;
-  }
-  if (line.contains("joints_world_m")) {
-    std::array<Eigen::Vector3d, common::kNumJoints> joints;
-    if (!AllNames(
-            line["joints_world_m"], "joints_world_m", common::kNumJoints, JointNameOf,
-            "H-anim joints",
-            [&](const json& v, const std::string& k, int j) {
-              return sim::JsonVector<3>(v, k, &joints[j], error);
-            },
-            error)) {
+  bool top_level_person = false;
+  for (const LineKey& k : kPersonKeys) top_level_person = top_level_person || line.contains(k.name);
+  if (line.contains("people")) {
+    if (top_level_person) {
+      *error = "people: a line lists its people, or gives one person's keys at its top level, not both";
       return false;
     }
-    out->joints_world_m = joints;
-  }
-  if (line.contains("dof_deg")) {
-    std::array<double, common::kNumArticulatedDof> dof{};
-    if (!AllNames(
-            line["dof_deg"], "dof_deg", common::kNumArticulatedDof, DofNameOf, "articulated DOF",
-            [&](const json& v, const std::string& k, int d) {
-              double deg = 0.0;
-              if (!JsonNumber(v, k, &deg, error)) return false;
-              dof[d] = common::DegToRad(deg);
-              return true;
-            },
-            error)) {
-      return false;
+    const json& people = line["people"];
+    if (!people.is_array()) return JsonFail("people", "an array of person objects", people, error);
+    out->people.resize(people.size());
+    for (std::size_t i = 0; i < people.size(); ++i) {
+      const std::string key = JsonIndexKey("people", i);
+      if (!people[i].is_object()) return JsonFail(key, "a person object", people[i], error);
+      if (!CheckKeys(people[i], key + ".", false, outputs, error) ||
+          !PersonFromJson(people[i], key + ".", &out->people[i], error)) {
+        return false;
+      }
     }
-    out->dof_rad = dof;
-  }
-  if (line.contains("floor_xz_m")) {
-    double xz[2];
-    if (!JsonNumbers(line["floor_xz_m"], "floor_xz_m", 2, xz, error)) return false;
-    out->floor_position_world_m = Eigen::Vector3d(xz[0], 0.0, xz[1]);
-  }
-  if (line.contains("posture")) {
-    const json& p = line["posture"];
-    const auto posture =
-        p.is_string() ? common::PostureFromName(p.get<std::string>()) : std::nullopt;
-    if (!posture) return JsonFail("posture", "\"standing\", \"sitting\" or \"lying\"", p, error);
-    out->posture = *posture;
+  } else if (out->valid || top_level_person) {
+    // The single-person form: a valid line is one person, even with no fields of its own.
+    if (!PersonFromJson(line, "", &out->AddPerson(), error)) return false;
   }
   if (line.contains("blobs")) {
     const json& blobs = line["blobs"];

@@ -4,6 +4,10 @@
 //   {"schema":"posebench.estimates/1","estimator":"my_method","outputs":["torso_yaw"]}
 //   {"frame":0,"valid":true,"camera":0,"torso_yaw_deg":12.5}
 //   {"frame":2,"valid":false,"reason":"no person found"}
+//   {"frame":3,"valid":true,"people":[{"track_id":4,"camera":0,"torso_yaw_deg":3.0},...]}
+//
+// A line holds one person's keys at its top level (one person, track id 0, as a single-person
+// method writes it) or a "people" list of person objects (each with its track_id), not both.
 //
 // Units: degrees and metres in the file, radians and metres in common::Estimate. Numbers are
 // written rounded to 1e-6 (micro-degrees, micrometres, micro-pixels) in nlohmann's shortest

@@ -446,12 +446,14 @@ int RunEval(const std::vector<std::string>& argv) {
     file->estimator = *name;
   }
   for (std::size_t i = 0; i < file->frames.size(); ++i) {
-    const auto& e = file->frames[i];
-    if (e && (e->camera_index < 0 || e->camera_index >= static_cast<int>(scenario.cameras.size()))) {
-      return Fail("eval", args.positional().front() + ": frame " + std::to_string(i) + ": camera " +
-                              std::to_string(e->camera_index) + " does not exist (" + scenario.name + " has " +
-                              std::to_string(scenario.cameras.size()) + ")",
-                  2);
+    if (!file->frames[i]) continue;
+    for (const common::PersonEstimate& e : file->frames[i]->people) {
+      if (e.camera_index < 0 || e.camera_index >= static_cast<int>(scenario.cameras.size())) {
+        return Fail("eval", args.positional().front() + ": frame " + std::to_string(i) + ": camera " +
+                                std::to_string(e.camera_index) + " does not exist (" + scenario.name + " has " +
+                                std::to_string(scenario.cameras.size()) + ")",
+                    2);
+      }
     }
   }
   if (file->estimator.empty()) file->estimator = "external";

@@ -57,6 +57,10 @@ class WorldSource final : public FrameSource {
     return true;
   }
   void Complete(sim::WorldFrame* frame) override { world_->ApplySensors(frame); }
+  bool Background(common::Background* out, std::string*) override {
+    sim::BackgroundOf(world_.get(), out);
+    return true;
+  }
 
  private:
   std::unique_ptr<sim::World> world_;
@@ -75,6 +79,9 @@ class SequenceSource final : public FrameSource {
   std::string RendererDescription() const override { return reader_->renderer_description(); }
   bool Read(int index, sim::WorldFrame* frame, std::string* error) override {
     return reader_->Read(index, frame, error);
+  }
+  bool Background(common::Background* out, std::string* error) override {
+    return reader_->ReadBackground(out, error);
   }
 
  private:
@@ -122,6 +129,10 @@ bool RunSequence(FrameSource& source, const std::vector<EstimatorSpec>& specs,
   result.frames = source.NumFrames();
   result.fps = source.Fps();
 
+  // The empty scene before the sequence: every estimator gets it at Reset, and it leads the
+  // observation hash (as in a sequence folder's manifest).
+  common::Background background;
+  if (!source.Background(&background, error)) return false;
   std::vector<std::unique_ptr<common::Estimator>> estimators;
   for (const EstimatorSpec& spec : specs) {
     auto e = spec.info->create(spec.settings, error);
@@ -135,7 +146,7 @@ bool RunSequence(FrameSource& source, const std::vector<EstimatorSpec>& specs,
     r.scorer = std::make_unique<SequenceScorer>(r.gives, options.scoring);
     r.frame_ms.reserve(static_cast<std::size_t>(result.frames));
     result.estimators.push_back(std::move(r));
-    e->Reset(common::Background{});
+    e->Reset(background);
     estimators.push_back(std::move(e));
   }
 
@@ -143,6 +154,7 @@ bool RunSequence(FrameSource& source, const std::vector<EstimatorSpec>& specs,
   Handoff<Slot> handoff(2);
   std::string consumer_error;
   sim::Sha256 sha;
+  sim::HashBackground(background, &sha);
   // Estimate on a second thread while this one renders the next frame.
   std::thread consumer([&] {
     common::Observation observation;
@@ -155,6 +167,13 @@ bool RunSequence(FrameSource& source, const std::vector<EstimatorSpec>& specs,
       // Frame production in all: Read on the other thread, Complete here.
       result.source_ms.push_back(slot->source_ms + MsSince(complete_start));
       sim::ObservationOf(frame, &observation);
+      int in_view = 0;
+      for (const sim::PersonTruth& p : frame.people) {
+        bool seen = false;
+        for (const sim::PersonView& v : p.views) seen = seen || v.mask_pixels > 0;
+        in_view += seen;
+      }
+      result.people_in_view.push_back(in_view);
       for (const common::CameraObservation& c : observation.cameras) {
         sim::HashCameraObservation(c.bgr, c.depth_m, &sha);
       }
@@ -274,6 +293,18 @@ json TimingJson(const SequenceRunResult& sequence, const EstimatorRunResult& est
   const double p90 = ms.empty() ? std::nan("") : ms[std::min(ms.size() - 1, static_cast<std::size_t>(std::ceil(0.9 * ms.size())) - 1)];
   json per_frame = json::array();
   for (double v : estimator.frame_ms) per_frame.push_back(round3(v));
+  // Frames by how many people were in view (a multi-person method's cost grows with them).
+  std::map<int, std::vector<double>> by_people;
+  for (std::size_t i = 0; i < estimator.frame_ms.size() && i < sequence.people_in_view.size(); ++i) {
+    by_people[sequence.people_in_view[i]].push_back(estimator.frame_ms[i]);
+  }
+  json by_people_json = json::object();
+  for (auto& [people, frame_ms] : by_people) {
+    const double m = MedianMs(frame_ms);
+    by_people_json[std::to_string(people)] = json{{"frames", frame_ms.size()},
+                                                  {"median_ms", round3(m)},
+                                                  {"frames_per_second", round3(m > 0 ? 1000.0 / m : std::nan(""))}};
+  }
   return json{{"scenario", sequence.scenario},
               {"estimator", estimator.name},
               {"frames", estimator.frame_ms.size()},
@@ -282,6 +313,7 @@ json TimingJson(const SequenceRunResult& sequence, const EstimatorRunResult& est
               {"p90_ms", round3(p90)},
               {"frames_per_second", round3(median > 0 ? 1000.0 / median : std::nan(""))},
               {"relative_cost", round3(median / reference_ms)},
+              {"by_people_in_view", by_people_json},
               {"per_frame_ms", per_frame}};
 }
 

@@ -36,6 +36,14 @@ class FrameSource {
   /// (while the producing thread reads the next frame): the live source applies its sensor
   /// noise here, which moves ~4 ms of a Kinect frame off the rendering thread.
   virtual void Complete(sim::WorldFrame*) {}
+  /// The cameras' empty-scene frames recorded before the sequence (scenario
+  /// background_frames), which every estimator receives at Reset; an empty Background when no
+  /// camera has any. Called once, before the first Read.
+  virtual bool Background(common::Background* out, std::string* error) {
+    (void)error;
+    out->cameras.clear();
+    return true;
+  }
 };
 
 /// A live World (renders each frame). Takes ownership.
@@ -78,6 +86,8 @@ struct SequenceRunResult {
   double fps = 0;
   std::string observation_hash;   ///< SHA-256 of what the estimators saw
   std::vector<double> source_ms;  ///< render (or read) time per frame, milliseconds
+  /// True people present (seen by any camera) per frame: what speed is reported against.
+  std::vector<int> people_in_view;
   /// The reference workload's times on the estimating thread during the run, milliseconds.
   std::vector<double> reference_ms;
   double wall_s = 0;              ///< the whole sequence, overlapped
@@ -97,7 +107,9 @@ std::string ResultsText(const std::string& suite, const SequenceRunResult& seque
                         const EstimatorRunResult& estimator);
 
 /// Timing of one estimator on one sequence: median / mean / p90 ms, frames/s and the cost
-/// relative to the reference workload (reference_ms: its median during the same run).
+/// relative to the reference workload (reference_ms: its median during the same run), and
+/// the median ms and frames/s of the frames with each number of people in view
+/// ("by_people_in_view": {"2": {...}}).
 nlohmann::json TimingJson(const SequenceRunResult& sequence, const EstimatorRunResult& estimator,
                           double reference_ms);
 

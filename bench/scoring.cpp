@@ -1,7 +1,9 @@
 #include "bench/scoring.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "algorithms/common/rotation.h"
@@ -25,11 +27,62 @@ bool ScoringOptions::IsValid(std::string* error) const {
     *error = "joint_threshold_m: expected a value > 0";
     return false;
   }
+  if (!(floor_gate_m > 0.0)) {
+    *error = "floor_gate_m: expected a value > 0";
+    return false;
+  }
+  if (!(image_gate_fraction > 0.0)) {
+    *error = "image_gate_fraction: expected a value > 0";
+    return false;
+  }
   return true;
 }
 
 SequenceScorer::SequenceScorer(common::Outputs outputs, const ScoringOptions& options)
     : outputs_(outputs), options_(options) {}
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Where an estimated person stands on the floor, if the estimate says so through an output it
+// declares (an undeclared field is not the method's answer).
+std::optional<Eigen::Vector2d> FloorXz(const common::PersonEstimate& e, common::Outputs outputs) {
+  if (e.floor_position_world_m && common::Has(outputs, Output::kFloorPosition)) {
+    return Eigen::Vector2d(e.floor_position_world_m->x(), e.floor_position_world_m->z());
+  }
+  if (e.joints_world_m && common::Has(outputs, Output::kJoints)) {
+    const Eigen::Vector3d& root = (*e.joints_world_m)[common::Index(common::Joint::kHumanoidRoot)];
+    if (root.allFinite()) return Eigen::Vector2d(root.x(), root.z());
+  }
+  return std::nullopt;
+}
+
+bool HasPosition(const common::PersonEstimate& e, common::Outputs outputs) {
+  return FloorXz(e, outputs) || e.head_px;
+}
+
+}  // namespace
+
+double SequenceScorer::MatchDistance(const common::PersonEstimate& e, const sim::PersonTruth& p,
+                                     int people_present, bool has_position) const {
+  if (const std::optional<Eigen::Vector2d> xz = FloorXz(e, outputs_)) return (*xz - p.floor_xz_m).norm() / options_.floor_gate_m;
+  if (e.head_px) {
+    const sim::PersonView& v = p.views[static_cast<std::size_t>(e.camera_index)];
+    const int head = common::Index(common::Joint::kSkullbase);
+    if (!v.in_view[head]) return kInf;
+    double top = kInf, bottom = -kInf;
+    for (int k = 0; k < common::kNumJoints; ++k) {
+      if (!v.in_view[k]) continue;
+      top = std::min(top, v.joints_px[k].y());
+      bottom = std::max(bottom, v.joints_px[k].y());
+    }
+    const double height_px = std::max(20.0, bottom - top);
+    return (*e.head_px - v.joints_px[head]).norm() / (options_.image_gate_fraction * height_px);
+  }
+  // No position: only the one person there can be it.
+  return !has_position && people_present == 1 ? 1.0 : kInf;
+}
 
 bool SequenceScorer::Add(int frame_index, const std::optional<common::Estimate>& estimate,
                          const std::vector<sim::PersonTruth>& people, int num_cameras, std::string* error) {
@@ -41,8 +94,13 @@ bool SequenceScorer::Add(int frame_index, const std::optional<common::Estimate>&
                " (indices 0 to " + std::to_string(num_cameras - 1) + ")";
       return false;
     };
-    if (estimate->camera_index < 0 || estimate->camera_index >= num_cameras) {
-      return bad_camera(estimate->camera_index, "the estimate");
+    for (std::size_t k = 0; k < estimate->people.size(); ++k) {
+      const common::PersonEstimate& e = estimate->people[k];
+      if (e.camera_index < 0 || e.camera_index >= num_cameras) {
+        return bad_camera(e.camera_index, estimate->people.size() == 1
+                                              ? std::string("the estimate")
+                                              : "person " + std::to_string(k) + " (track " + std::to_string(e.track_id) + ")");
+      }
     }
     for (const common::TrackedBlob& b : estimate->blobs) {
       if (b.camera_index < 0 || b.camera_index >= num_cameras) {
@@ -58,30 +116,74 @@ bool SequenceScorer::Add(int frame_index, const std::optional<common::Estimate>&
     f.failure = estimate ? estimate->failure : common::Failure::kNoEstimate;
     f.reason = estimate ? common::FailureText(*estimate) : common::FailureName(f.failure);
   }
-  f.camera = valid ? estimate->camera_index : 0;
-  if (common::Has(outputs_, Output::kJoints)) f.joints = std::make_unique<Frame::Joints>();
-  if (common::Has(outputs_, Output::kJointAngles)) f.dof = std::make_unique<Frame::JointAngles>();
-  if (!people.empty()) {
-    const sim::PersonTruth& p = people.front();
+  f.people.resize(people.size());
+  metrics::PeopleFrame match;
+  std::vector<int> present_index;  // into people, per row of the matching
+  for (std::size_t i = 0; i < people.size(); ++i) {
+    const sim::PersonTruth& p = people[i];
     assert(static_cast<int>(p.views.size()) == num_cameras);
+    Unit& u = f.people[i];
+    u.person_id = p.person_id;
+    if (common::Has(outputs_, Output::kJoints)) u.joints = std::make_unique<Unit::Joints>();
+    if (common::Has(outputs_, Output::kJointAngles)) u.dof = std::make_unique<Unit::JointAngles>();
     // Present, and each joint visible, where any camera the estimator was given sees it.
     for (const sim::PersonView& v : p.views) {
-      f.present = f.present || v.mask_pixels > 0;
-      if (!f.joints) continue;
-      for (int k = 0; k < common::kNumJoints; ++k) f.joints->visible[k] = f.joints->visible[k] || v.visible[k];
+      u.present = u.present || v.mask_pixels > 0;
+      if (!u.joints) continue;
+      for (int k = 0; k < common::kNumJoints; ++k) u.joints->visible[k] = u.joints->visible[k] || v.visible[k];
     }
-    if (f.camera < static_cast<int>(p.views.size())) {
-      const sim::PersonView& v = p.views[static_cast<std::size_t>(f.camera)];
-      f.torso_truth_rad = v.torso_yaw_rad;
-      f.head_truth_rad = v.head_yaw_rad;
+    u.floor_truth_m = Eigen::Vector3d(p.floor_xz_m.x(), 0.0, p.floor_xz_m.y());
+    u.posture_truth = p.posture;
+    if (u.joints) u.joints->truth_m = p.joints_world_m;
+    if (u.dof) {
+      for (int d = 0; d < common::kNumArticulatedDof; ++d) u.dof->truth_rad[d] = p.pose.dof_rad[d];
     }
-    f.floor_truth_m = Eigen::Vector3d(p.floor_xz_m.x(), 0.0, p.floor_xz_m.y());
-    f.posture_truth = p.posture;
-    if (f.joints) f.joints->truth_m = p.joints_world_m;
-    if (f.dof) {
-      for (int i = 0; i < common::kNumArticulatedDof; ++i) f.dof->truth_rad[i] = p.pose.dof_rad[i];
+    if (u.present) {
+      match.truth_ids.push_back(p.person_id);
+      present_index.push_back(static_cast<int>(i));
     }
   }
+  f.people_present = static_cast<int>(present_index.size());
+
+  // Match the estimated people to the present ones.
+  static const std::vector<common::PersonEstimate> kNobody;
+  const std::vector<common::PersonEstimate>& estimated = valid ? estimate->people : kNobody;
+  for (const common::PersonEstimate& e : estimated) match.track_ids.push_back(e.track_id);
+  match.distance.resize(static_cast<Eigen::Index>(present_index.size()), static_cast<Eigen::Index>(estimated.size()));
+  for (std::size_t j = 0; j < estimated.size(); ++j) {
+    const bool has_position = HasPosition(estimated[j], outputs_);
+    for (std::size_t r = 0; r < present_index.size(); ++r) {
+      match.distance(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(j)) =
+          MatchDistance(estimated[j], people[static_cast<std::size_t>(present_index[r])], f.people_present, has_position);
+    }
+  }
+  const metrics::PeopleFrameResult matched = tracking_.Add(match);
+  f.false_positives = matched.false_positives;
+  f.identity_switches = matched.identity_switches;
+  std::vector<int> estimate_of_person(people.size(), -1);
+  for (std::size_t r = 0; r < present_index.size(); ++r) {
+    estimate_of_person[static_cast<std::size_t>(present_index[r])] = matched.estimate_of_truth[r];
+  }
+
+  for (std::size_t i = 0; i < people.size(); ++i) {
+    Unit& u = f.people[i];
+    const int j = estimate_of_person[i];
+    const common::PersonEstimate* e = j >= 0 ? &estimated[static_cast<std::size_t>(j)] : nullptr;
+    u.matched = e != nullptr;
+    u.camera = e ? e->camera_index : 0;
+    const sim::PersonView& v = people[i].views[static_cast<std::size_t>(u.camera)];
+    u.torso_truth_rad = v.torso_yaw_rad;
+    u.head_truth_rad = v.head_yaw_rad;
+    if (!e) continue;
+    u.track_id = e->track_id;
+    if (common::Has(outputs_, Output::kTorsoYaw)) u.torso_yaw_rad = e->torso_yaw_rad;
+    if (common::Has(outputs_, Output::kHeadYaw)) u.head_yaw_rad = e->head_yaw_rad;
+    if (common::Has(outputs_, Output::kFloorPosition)) u.floor_m = e->floor_position_world_m;
+    if (common::Has(outputs_, Output::kPosture)) u.posture = e->posture;
+    if (u.joints) u.joints->estimate_m = e->joints_world_m;
+    if (u.dof) u.dof->estimate_rad = e->dof_rad;
+  }
+
   if (common::Has(outputs_, Output::kBlobs)) {
     // Every camera's blobs: the estimate's camera index does not choose which truth counts.
     for (const sim::PersonTruth& p : people) {
@@ -103,21 +205,12 @@ bool SequenceScorer::Add(int frame_index, const std::optional<common::Estimate>&
         }
       }
     }
-  }
-  if (valid) {
-    const common::Estimate& e = *estimate;
-    if (common::Has(outputs_, Output::kBlobs)) {
+    if (valid) {
       f.blobs.emplace();
-      for (const common::TrackedBlob& b : e.blobs) {
+      for (const common::TrackedBlob& b : estimate->blobs) {
         f.blobs->push_back({b.track_id, b.blob_class, b.centre_px, b.camera_index});
       }
     }
-    if (common::Has(outputs_, Output::kTorsoYaw)) f.torso_yaw_rad = e.torso_yaw_rad;
-    if (common::Has(outputs_, Output::kHeadYaw)) f.head_yaw_rad = e.head_yaw_rad;
-    if (common::Has(outputs_, Output::kFloorPosition)) f.floor_m = e.floor_position_world_m;
-    if (common::Has(outputs_, Output::kPosture)) f.posture = e.posture;
-    if (f.joints) f.joints->estimate_m = e.joints_world_m;
-    if (f.dof) f.dof->estimate_rad = e.dof_rad;
   }
   frames_.push_back(std::move(f));
   return true;
@@ -129,23 +222,27 @@ std::map<std::string, int> SequenceScorer::Failures() const {
     if (f.valid) continue;
     // Counted by the failure's kind; its detail differs from frame to frame.
     const std::string name = common::FailureName(f.failure);
-    ++out[f.present ? name : name + " (person not in view)"];
+    ++out[f.people_present > 0 ? name : name + " (person not in view)"];
   }
   return out;
 }
 
 nlohmann::json SequenceScorer::CountsJson() const {
-  int present = 0, valid = 0, valid_present = 0, false_detections = 0;
+  int present = 0, valid = 0, valid_present = 0, people_present = 0, people_matched = 0, false_detections = 0;
   for (const Frame& f : frames_) {
-    present += f.present;
+    present += f.people_present > 0;
     valid += f.valid;
-    valid_present += f.valid && f.present;
-    false_detections += f.valid && !f.present;
+    valid_present += f.valid && f.people_present > 0;
+    people_present += f.people_present;
+    for (const Unit& u : f.people) people_matched += u.matched;
+    false_detections += f.false_positives;
   }
   return json{{"frames", frames()},
               {"frames_person_present", present},
               {"frames_valid", valid},
               {"frames_valid_person_present", valid_present},
+              {"people_present", people_present},
+              {"people_matched", people_matched},
               {"false_detections", false_detections}};
 }
 
@@ -163,26 +260,39 @@ void AddAngle(const std::string& prefix, const metrics::AngleErrorSummary& s,
 
 std::vector<Figure> SequenceScorer::Summary() const {
   std::vector<Figure> out;
-  // Only frames with the person present are scored; estimates elsewhere are false detections.
+  // Every present person of every frame is scored; estimated people matched to nobody are
+  // false detections.
   std::vector<bool> detected, present;
+  std::vector<const Unit*> scored, upright;
+  int false_detections = 0;
   for (const Frame& f : frames_) {
-    detected.push_back(f.valid);
-    present.push_back(f.present);
+    false_detections += f.false_positives;
+    for (const Unit& u : f.people) {
+      if (!u.present) continue;
+      detected.push_back(u.matched);
+      present.push_back(true);
+      scored.push_back(&u);
+      // A lying body's forward direction points at the ceiling: its yaw is not defined.
+      if (u.posture_truth != common::Posture::kLying) upright.push_back(&u);
+    }
   }
   const metrics::DetectionSummary dp = metrics::DetectionPercentage(detected, present);
   out.push_back({"detection.dp_percent", dp.dp_percent, "%", false});
-  out.push_back({"detection.false_detections", static_cast<double>(dp.false_detections), "frames", true});
-
-  std::vector<const Frame*> scored, upright;
-  for (const Frame& f : frames_) {
-    if (f.present) scored.push_back(&f);
-    // A lying body's forward direction points at the ceiling: its yaw is not defined.
-    if (f.present && f.posture_truth != common::Posture::kLying) upright.push_back(&f);
+  out.push_back({"detection.false_detections", static_cast<double>(false_detections), "people", true});
+  const metrics::PeopleTrackingCounts& tracking = tracking_.Total();
+  out.push_back({"tracking.mota_percent", tracking.MotaPercent(), "%", false});
+  out.push_back({"tracking.idf1_percent", tracking_.Idf1Percent(), "%", false});
+  out.push_back({"tracking.identity_switches", static_cast<double>(tracking.identity_switches), "switches", true});
+  for (const auto& [in_view, counts] : tracking_.ByPeopleInView()) {
+    if (in_view == 0) continue;  // MOTA is over true people
+    out.push_back({"tracking.mota_" + std::to_string(in_view) + (in_view == 1 ? "_person" : "_people") + "_percent",
+                   counts.MotaPercent(), "%", false});
   }
+
   if (common::Has(outputs_, Output::kTorsoYaw)) {
     std::vector<std::optional<double>> e;
     std::vector<double> t;
-    for (const Frame* f : upright) {
+    for (const Unit* f : upright) {
       e.push_back(f->torso_yaw_rad);
       t.push_back(f->torso_truth_rad);
     }
@@ -193,7 +303,7 @@ std::vector<Figure> SequenceScorer::Summary() const {
   if (common::Has(outputs_, Output::kHeadYaw)) {
     std::vector<std::optional<double>> e;
     std::vector<double> t;
-    for (const Frame* f : upright) {
+    for (const Unit* f : upright) {
       e.push_back(f->head_yaw_rad);
       t.push_back(f->head_truth_rad);
     }
@@ -207,8 +317,8 @@ std::vector<Figure> SequenceScorer::Summary() const {
     std::vector<std::optional<metrics::JointPositions>> e;
     std::vector<metrics::JointPositions> t;
     std::vector<std::vector<bool>> valid;
-    for (const Frame* f : scored) {
-      const Frame::Joints& j = *f->joints;
+    for (const Unit* f : scored) {
+      const Unit::Joints& j = *f->joints;
       if (j.estimate_m) {
         e.emplace_back(metrics::JointPositions(j.estimate_m->begin(), j.estimate_m->end()));
       } else {
@@ -229,7 +339,7 @@ std::vector<Figure> SequenceScorer::Summary() const {
   if (common::Has(outputs_, Output::kJointAngles)) {
     std::vector<std::optional<metrics::ArticulatedAngles>> e;
     std::vector<metrics::ArticulatedAngles> t;
-    for (const Frame* f : scored) {
+    for (const Unit* f : scored) {
       e.push_back(f->dof->estimate_rad);
       t.push_back(f->dof->truth_rad);
     }
@@ -244,7 +354,7 @@ std::vector<Figure> SequenceScorer::Summary() const {
   if (common::Has(outputs_, Output::kFloorPosition)) {
     std::vector<std::optional<Eigen::Vector3d>> e;
     std::vector<Eigen::Vector3d> t;
-    for (const Frame* f : scored) {
+    for (const Unit* f : scored) {
       e.push_back(f->floor_m);
       t.push_back(f->floor_truth_m);
     }
@@ -257,7 +367,7 @@ std::vector<Figure> SequenceScorer::Summary() const {
   if (common::Has(outputs_, Output::kPosture)) {
     std::vector<std::optional<common::Posture>> e;
     std::vector<common::Posture> t;
-    for (const Frame* f : scored) {
+    for (const Unit* f : scored) {
       e.push_back(f->posture);
       t.push_back(f->posture_truth);
     }
@@ -294,61 +404,84 @@ nlohmann::json SequenceScorer::FramesJson() const {
   return frames;
 }
 
+nlohmann::json SequenceScorer::PersonJson(const Unit& u) const {
+  json j{{"present", u.present}, {"camera", u.camera}};
+  if (u.matched && u.track_id != 0) j["track_id"] = u.track_id;
+  if (common::Has(outputs_, Output::kTorsoYaw)) {
+    j["torso_yaw_truth_deg"] = Deg(u.torso_truth_rad);
+    if (u.torso_yaw_rad) {
+      j["torso_yaw_deg"] = Deg(*u.torso_yaw_rad);
+      j["torso_yaw_error_deg"] = Deg(metrics::AngleErrorRad(*u.torso_yaw_rad, u.torso_truth_rad));
+    }
+  }
+  if (common::Has(outputs_, Output::kHeadYaw)) {
+    j["head_yaw_truth_deg"] = Deg(u.head_truth_rad);
+    if (u.head_yaw_rad) {
+      j["head_yaw_deg"] = Deg(*u.head_yaw_rad);
+      j["head_yaw_error_deg"] = Deg(metrics::AngleErrorRad(*u.head_yaw_rad, u.head_truth_rad));
+    }
+  }
+  if (common::Has(outputs_, Output::kFloorPosition)) {
+    j["floor_xz_truth_m"] = json::array({Num(u.floor_truth_m.x()), Num(u.floor_truth_m.z())});
+    if (u.floor_m) {
+      j["floor_xz_m"] = json::array({Num(u.floor_m->x()), Num(u.floor_m->z())});
+      const Eigen::Vector2d d(u.floor_m->x() - u.floor_truth_m.x(), u.floor_m->z() - u.floor_truth_m.z());
+      j["floor_error_m"] = Num(d.norm());
+    }
+  }
+  if (common::Has(outputs_, Output::kPosture)) {
+    j["posture_truth"] = common::PostureName(u.posture_truth);
+    if (u.posture) j["posture"] = common::PostureName(*u.posture);
+  }
+  if (u.joints && u.joints->estimate_m) {
+    const Unit::Joints& jt = *u.joints;
+    double sum = 0;
+    int n = 0;
+    for (int k = 0; k < common::kNumJoints; ++k) {
+      if (!jt.visible[k] || !(*jt.estimate_m)[k].allFinite()) continue;
+      sum += ((*jt.estimate_m)[k] - jt.truth_m[k]).norm();
+      ++n;
+    }
+    j["joints_mean_error_m"] = n > 0 ? Num(sum / n) : json(nullptr);
+  }
+  if (u.dof && u.dof->estimate_rad) {
+    double sum = 0;
+    for (int d = 0; d < common::kNumArticulatedDof; ++d) {
+      sum += metrics::AngleErrorRad((*u.dof->estimate_rad)[d], u.dof->truth_rad[d]);
+    }
+    j["joint_angles_mean_error_deg"] = Deg(sum / common::kNumArticulatedDof);
+  }
+  return j;
+}
+
 nlohmann::json SequenceScorer::FrameJson(int index) const {
   const Frame& f = frames_.at(static_cast<std::size_t>(index));
-  {
-    json j{{"frame", f.index}, {"present", f.present}, {"valid", f.valid}, {"camera", f.camera}};
-    if (!f.valid) j["reason"] = f.reason;
-    if (common::Has(outputs_, Output::kTorsoYaw)) {
-      j["torso_yaw_truth_deg"] = Deg(f.torso_truth_rad);
-      if (f.torso_yaw_rad) {
-        j["torso_yaw_deg"] = Deg(*f.torso_yaw_rad);
-        j["torso_yaw_error_deg"] = Deg(metrics::AngleErrorRad(*f.torso_yaw_rad, f.torso_truth_rad));
-      }
-    }
-    if (common::Has(outputs_, Output::kHeadYaw)) {
-      j["head_yaw_truth_deg"] = Deg(f.head_truth_rad);
-      if (f.head_yaw_rad) {
-        j["head_yaw_deg"] = Deg(*f.head_yaw_rad);
-        j["head_yaw_error_deg"] = Deg(metrics::AngleErrorRad(*f.head_yaw_rad, f.head_truth_rad));
-      }
-    }
-    if (common::Has(outputs_, Output::kFloorPosition)) {
-      j["floor_xz_truth_m"] = json::array({Num(f.floor_truth_m.x()), Num(f.floor_truth_m.z())});
-      if (f.floor_m) {
-        j["floor_xz_m"] = json::array({Num(f.floor_m->x()), Num(f.floor_m->z())});
-        const Eigen::Vector2d d(f.floor_m->x() - f.floor_truth_m.x(), f.floor_m->z() - f.floor_truth_m.z());
-        j["floor_error_m"] = Num(d.norm());
-      }
-    }
-    if (common::Has(outputs_, Output::kPosture)) {
-      j["posture_truth"] = common::PostureName(f.posture_truth);
-      if (f.posture) j["posture"] = common::PostureName(*f.posture);
-    }
-    if (f.joints && f.joints->estimate_m) {
-      const Frame::Joints& jt = *f.joints;
-      double sum = 0;
-      int n = 0;
-      for (int k = 0; k < common::kNumJoints; ++k) {
-        if (!jt.visible[k] || !(*jt.estimate_m)[k].allFinite()) continue;
-        sum += ((*jt.estimate_m)[k] - jt.truth_m[k]).norm();
-        ++n;
-      }
-      j["joints_mean_error_m"] = n > 0 ? Num(sum / n) : json(nullptr);
-    }
-    if (f.dof && f.dof->estimate_rad) {
-      double sum = 0;
-      for (int d = 0; d < common::kNumArticulatedDof; ++d) {
-        sum += metrics::AngleErrorRad((*f.dof->estimate_rad)[d], f.dof->truth_rad[d]);
-      }
-      j["joint_angles_mean_error_deg"] = Deg(sum / common::kNumArticulatedDof);
-    }
-    if (common::Has(outputs_, Output::kBlobs)) {
-      j["blobs_true"] = f.blobs_truth.size();
-      if (f.blobs) j["blobs_matched"] = metrics::MatchBlobs(f.blobs_truth, *f.blobs).size();
-    }
-    return j;
+  // The first person's fields at the top level, where single-person results have them.
+  json j{{"frame", f.index}};
+  json first = f.people.empty() ? json{{"present", false}, {"camera", 0}} : PersonJson(f.people.front());
+  j["present"] = first["present"];
+  j["valid"] = f.valid;
+  for (const auto& [key, value] : first.items()) {
+    if (key != "present") j[key] = value;
   }
+  if (!f.valid) j["reason"] = f.reason;
+  if (f.people.size() > 1) {
+    json others = json::array();
+    for (std::size_t i = 1; i < f.people.size(); ++i) {
+      json o{{"person_id", f.people[i].person_id}};
+      const json person = PersonJson(f.people[i]);  // items() must not outlive what it iterates
+      for (const auto& [key, value] : person.items()) o[key] = value;
+      others.push_back(std::move(o));
+    }
+    j["people"] = std::move(others);
+  }
+  if (f.false_positives > 0) j["false_positives"] = f.false_positives;
+  if (f.identity_switches > 0) j["identity_switches"] = f.identity_switches;
+  if (common::Has(outputs_, Output::kBlobs)) {
+    j["blobs_true"] = f.blobs_truth.size();
+    if (f.blobs) j["blobs_matched"] = metrics::MatchBlobs(f.blobs_truth, *f.blobs).size();
+  }
+  return j;
 }
 
 nlohmann::json FiguresToJson(const std::vector<Figure>& figures) {

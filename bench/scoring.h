@@ -1,27 +1,38 @@
 // Where estimate and ground truth meet (DESIGN.md: "the harness is the only place"): a scorer
-// collects, frame by frame, one estimator's estimates and the truth of the scored person, and
-// turns them into per-frame figures and the named summary figures of bench/metrics.
+// collects, frame by frame, one estimator's estimates and the truth of every person, and turns
+// them into per-frame figures and the named summary figures of bench/metrics.
 //
-// Scored person: the scenario's first person (person_id 1). A frame counts as "person present"
-// when ANY camera the estimator was given (Observation::cameras: every camera of the sequence)
-// sees at least one of the person's pixels, whichever camera the estimate names: an estimate
-// cannot drop a hard frame from DP by naming a camera that shows nobody. Likewise a joint is
-// scored where any of those cameras sees it. The camera the estimate names
-// (Estimate::camera_index; camera 0 for a frame without a valid estimate) is only the frame
-// that camera-relative outputs (torso and head yaw) are scored in, and it must exist: a valid
-// estimate naming a camera index outside the sequence's cameras is refused (Add fails), as
-// posebench eval refuses an estimates file that does. DP is over the frames with the person
-// present; an estimate in a frame without the person is a false detection. Error figures are
-// over frames with an estimate (papers 000, 001, 003, 004).
+// People. A true person is "present" in a frame when ANY camera the estimator was given
+// (Observation::cameras: every camera of the sequence) sees at least one of their pixels,
+// whichever camera an estimate names: an estimate cannot drop a hard frame from DP by naming a
+// camera that shows nobody. Likewise a joint is scored where any of those cameras sees it.
+// Every frame, the valid estimate's people are matched to the present true people
+// (bench/metrics/people_tracking.h: CLEAR MOT's kept correspondences, then an optimal
+// assignment) on
+//   - the floor: the estimate's floor position, or else its humanoid_root joint, against the
+//     true humanoid_root over the floor, within floor_gate_m;
+//   - else the image: its head_px against the true skullbase pixel in the camera it names,
+//     within image_gate_fraction of the true person's height in that image (for a method that
+//     knows nothing in 3D);
+//   - else, having no position at all, it matches only when exactly one true person is present
+//     (a single-person method that gives, say, only a torso yaw keeps its meaning).
+// Each matched pair is scored like a single-person estimate; a present person without a match
+// counts against DP (a miss); an estimated person without one is a false detection. The
+// camera a person estimate names (PersonEstimate::camera_index) is only the frame that
+// camera-relative outputs (torso and head yaw) are scored in, and it must exist: an estimate
+// naming a camera index outside the sequence's cameras is refused (Add fails), as
+// posebench eval refuses an estimates file that does. Error figures are over matched pairs
+// (papers 000, 001, 003, 004); DP, and "detection." and "tracking." figures, over the present
+// people of every frame. With one person this is the single-person scoring of before: DP over
+// the frames with the person present, errors over the frames with an estimate.
 // Torso and head yaw are scored only while the person is upright (standing or sitting): the
 // forward direction of a lying body points at the ceiling and its yaw is not defined.
 //
-// Blobs (paper 002, bench/metrics/blobs.h) are the exception to the scored person: the truth
-// is the face, left-hand and right-hand boxes of EVERY person, in the camera the estimate names
-// (empty boxes skipped; true id = person_id * 3 + class), and the estimate is the valid
-// estimate's blobs in that camera (blobs in other cameras are not scored). Blob figures are
-// over all frames: a person out of view simply has no true blobs, and a frame without a valid
-// estimate leaves its true blobs missed.
+// Blobs (paper 002, bench/metrics/blobs.h) are matched on their own: the truth is the face,
+// left-hand and right-hand boxes of EVERY person in every camera (empty boxes skipped), and the
+// estimate is the valid estimate's blobs. Blob figures are over all frames: a person out of
+// view simply has no true blobs, and a frame without a valid estimate leaves its true blobs
+// missed.
 #pragma once
 
 #include <map>
@@ -35,6 +46,7 @@
 #include "algorithms/common/estimate.h"
 #include "bench/metrics/angles.h"
 #include "bench/metrics/blobs.h"
+#include "bench/metrics/people_tracking.h"
 #include "sim/ground_truth.h"
 
 namespace posebench::bench {
@@ -52,6 +64,16 @@ struct ScoringOptions {
   double head_success_threshold_deg = 10.0;
   /// mAP / PCK threshold of paper 001, metres.
   double joint_threshold_m = 0.1;
+  /// Gate for matching people on the floor: an estimated and a true person further apart than
+  /// this are different people. 1 m, the ground-plane threshold of the CLEAR MOT evaluations
+  /// of people tracking (Bernardin and Stiefelhagen 2008 use 500 mm on the floor for single
+  /// persons; multi-person floor benchmarks such as MOTChallenge's 3D task use 1 m), about
+  /// the spacing of two people side by side. Metres.
+  double floor_gate_m = 1.0;
+  /// Gate for matching people in the image, as a fraction of the true person's height in that
+  /// image (the vertical extent of their joints in view, at least 20 pixels): 0.2 is about a
+  /// head's height, a half-width of a body. Dimensionless.
+  double image_gate_fraction = 0.2;
   bool IsValid(std::string* error) const;
 };
 
@@ -70,23 +92,27 @@ class SequenceScorer {
   /// Named summary figures, in a fixed order.
   std::vector<Figure> Summary() const;
   /// Why frames had no valid estimate: FailureName (with " (person not in view)" for frames
-  /// without the person) -> count, names sorted.
+  /// without anyone present) -> count, names sorted.
   std::map<std::string, int> Failures() const;
-  /// Counts: frames, frames with the person present, with a valid estimate, false detections.
+  /// Counts: frames, frames with anyone present, with a valid estimate, people present and
+  /// matched, false detections.
   nlohmann::json CountsJson() const;
-  /// Per-frame figures: one object per frame (estimate, truth and error of each output).
+  /// Per-frame figures: one object per frame (estimate, truth and error of each output). Its
+  /// top-level fields are the first person's (person_id 1), as single-person results always
+  /// had them; with several people, "people" holds the others' objects (with "person_id"),
+  /// and "false_positives" / "identity_switches" appear when not zero.
   nlohmann::json FramesJson() const;
   /// FramesJson()[index] alone (a long run's results are written frame by frame).
   nlohmann::json FrameJson(int index) const;
 
  private:
-  struct Frame {
-    int index = 0;
+  // One true person in one frame, and the estimate matched to them.
+  struct Unit {
+    int person_id = 0;
     bool present = false;
-    bool valid = false;
-    common::Failure failure = common::Failure::kUnspecified;  ///< when not valid
-    std::string reason;  ///< when not valid: FailureText, for the frame's record
-    int camera = 0;
+    bool matched = false;
+    int track_id = 0;  ///< when matched
+    int camera = 0;    ///< the matched estimate's camera; 0 without one
     std::optional<double> torso_yaw_rad, head_yaw_rad;
     double torso_truth_rad = 0, head_truth_rad = 0;
     std::optional<Eigen::Vector3d> floor_m;
@@ -106,12 +132,29 @@ class SequenceScorer {
     };
     std::unique_ptr<Joints> joints;
     std::unique_ptr<JointAngles> dof;
-    std::vector<metrics::TrueBlob> blobs_truth;  ///< every person's, in camera
+  };
+  struct Frame {
+    int index = 0;
+    bool valid = false;
+    common::Failure failure = common::Failure::kUnspecified;  ///< when not valid
+    std::string reason;  ///< when not valid: FailureText, for the frame's record
+    std::vector<Unit> people;  ///< one per true person, scenario order
+    int people_present = 0;
+    int false_positives = 0;   ///< estimated people matched to nobody
+    int identity_switches = 0;
+    std::vector<metrics::TrueBlob> blobs_truth;  ///< every person's, in every camera
     std::optional<std::vector<metrics::EstimatedBlob>> blobs;  ///< nullopt without an estimate
   };
+  /// The gate-relative distance of estimate e from true person p (people_tracking.h).
+  double MatchDistance(const common::PersonEstimate& e, const sim::PersonTruth& p,
+                       int people_present, bool has_position) const;
+  /// One person's record in FrameJson.
+  nlohmann::json PersonJson(const Unit& unit) const;
+
   common::Outputs outputs_;
   ScoringOptions options_;
   std::vector<Frame> frames_;
+  metrics::PeopleTrackingScorer tracking_;
 };
 
 /// Summary figures as a JSON object: name -> {value, unit, better: "lower"|"higher"}.

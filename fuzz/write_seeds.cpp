@@ -35,25 +35,33 @@ int main(int argc, char** argv) {
   file.frames.resize(4);
   common::Estimate e;
   e.valid = true;
-  e.camera_index = 0;
-  e.torso_yaw_rad = 0.25;
-  e.head_yaw_rad = -3.0;
+  common::PersonEstimate& person = e.AddPerson(0);
+  person.torso_yaw_rad = 0.25;
+  person.head_yaw_rad = -3.0;
   std::array<Eigen::Vector3d, common::kNumJoints> joints;
   for (int j = 0; j < common::kNumJoints; ++j) joints[j] = Eigen::Vector3d(0.01 * j, 1.0 + 0.02 * j, -0.5);
-  e.joints_world_m = joints;
+  person.joints_world_m = joints;
   std::array<double, common::kNumArticulatedDof> dof{};
   for (int d = 0; d < common::kNumArticulatedDof; ++d) dof[d] = 0.05 * d;
-  e.dof_rad = dof;
-  e.floor_position_world_m = Eigen::Vector3d(0.3, 0.0, -1.2);
-  e.posture = common::Posture::kSitting;
+  person.dof_rad = dof;
+  person.floor_position_world_m = Eigen::Vector3d(0.3, 0.0, -1.2);
+  person.posture = common::Posture::kSitting;
   e.blobs = {{1, 0, Eigen::Vector2d(320.5, 100.25), common::BlobClass::kFace},
              {2, 0, Eigen::Vector2d(200, 300), common::BlobClass::kLeftHand}};
   file.frames[0] = e;
   common::Estimate miss;  // a line with "valid": false
   miss.valid = false;
   file.frames[1] = miss;
+  // Two tracked people: the "people" form of a line.
+  common::Estimate two = e;
+  two.blobs.clear();
+  two.people[0].track_id = 4;
+  two.people.push_back(two.people[0]);
+  two.people[1].track_id = 9;
+  two.people[1].head_px = Eigen::Vector2d(310.0, 95.5);
+  file.frames[2] = two;
   e.blobs.clear();
-  e.posture = common::Posture::kLying;
+  e.people[0].posture = common::Posture::kLying;
   file.frames[3] = e;
   std::string error;
   if (!posebench::bench::WriteEstimatesFile((est_dir / "all_outputs.jsonl").string(), file, &error)) {

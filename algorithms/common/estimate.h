@@ -87,22 +87,12 @@ const char* FailureName(Failure failure);
 /// "NAME" or "NAME (detail)": how results and reports show one frame's failure.
 std::string FailureText(Failure failure, const std::string& detail);
 
-struct Estimate {
-  /// False when the method found nothing or failed this frame; failure says why (Fail sets
-  /// both). Fields may still be set on an invalid estimate; the harness ignores them.
-  bool valid = false;
-  Failure failure = Failure::kUnspecified;  ///< ignored when valid
-  /// This frame's particulars of the failure, for people ("3 objects; largest: ..."); empty
-  /// when valid: a frame that succeeds builds no string.
-  std::string failure_detail;
-
-  /// Marks the estimate failed, with why.
-  void Fail(Failure why, std::string detail = {}) {
-    valid = false;
-    failure = why;
-    failure_detail = std::move(detail);
-  }
-
+/// One person an estimator found in a frame. Every field but the identity is optional: a
+/// method fills in what it estimates.
+struct PersonEstimate {
+  /// The estimator's identity for the person, stable while it tracks them (the scorer counts
+  /// a change as an identity switch). A single-person method may leave it 0.
+  int track_id = 0;
   /// The camera that camera-relative fields refer to (index into Observation::cameras).
   int camera_index = 0;
   /// Torso yaw relative to that camera: 0 = facing it, + = the person turned to their own left
@@ -117,7 +107,41 @@ struct Estimate {
   /// The person's position on the floor, world frame, metres (y is ignored by the metric).
   std::optional<Eigen::Vector3d> floor_position_world_m;
   std::optional<Posture> posture;
+  /// Where the head is in image camera_index, pixels (OpenCV convention): how the scorer
+  /// matches people for a method that knows nothing in 3D (bench/scoring.h). Not scored.
+  std::optional<Eigen::Vector2d> head_px;
+};
+
+struct Estimate {
+  /// False when the method failed this frame; failure says why (Fail sets both). A valid
+  /// estimate may hold no people: the method looked and saw nobody. Fields may still be set
+  /// on an invalid estimate; the harness ignores them.
+  bool valid = false;
+  Failure failure = Failure::kUnspecified;  ///< ignored when valid
+  /// This frame's particulars of the failure, for people ("3 objects; largest: ..."); empty
+  /// when valid: a frame that succeeds builds no string.
+  std::string failure_detail;
+
+  /// Marks the estimate failed, with why.
+  void Fail(Failure why, std::string detail = {}) {
+    valid = false;
+    failure = why;
+    failure_detail = std::move(detail);
+  }
+
+  /// The people found, in any order (the scorer matches them to the true people).
+  std::vector<PersonEstimate> people;
+  /// Paper 002's skin blobs, of every person (a blob belongs to an image, not a person).
   std::vector<TrackedBlob> blobs;
+
+  /// Appends a person seen in camera `camera_index` and returns it (valid until the next
+  /// AddPerson).
+  PersonEstimate& AddPerson(int camera_index = 0, int track_id = 0) {
+    PersonEstimate& p = people.emplace_back();
+    p.camera_index = camera_index;
+    p.track_id = track_id;
+    return p;
+  }
 };
 
 /// FailureText of an invalid estimate's failure and detail; "" when it is valid.

@@ -70,16 +70,20 @@ const char* InputName(Input input) {
     case Input::kDepth: return "depth";
     case Input::kFisheye: return "fisheye";
     case Input::kMultiView: return "multi_view";
+    case Input::kKinectSkeleton: return kKinectSkeletonName;
+    case Input::kOpenPoseBody25: return kOpenPoseBody25Name;
   }
   return "unknown";
 }
 
 std::string MissingInputs(Inputs inputs, const Observation& observation) {
-  bool rgb = false, depth = false, fisheye = false;
+  bool rgb = false, depth = false, fisheye = false, kinect = false, openpose = false;
   for (const CameraObservation& c : observation.cameras) {
     rgb = rgb || !c.bgr.empty();
     depth = depth || c.HasDepth();
     fisheye = fisheye || (c.IsFisheye() && !c.bgr.empty());
+    kinect = kinect || c.detections.kinect_skeleton.has_value();
+    openpose = openpose || c.detections.openpose_body25.has_value();
   }
   std::string missing;
   auto need = [&](Input i, bool have, const char* what) {
@@ -89,6 +93,8 @@ std::string MissingInputs(Inputs inputs, const Observation& observation) {
   need(Input::kDepth, depth, "a depth image");
   need(Input::kFisheye, fisheye, "a fish-eye camera");
   need(Input::kMultiView, observation.cameras.size() >= 2, "two or more cameras");
+  need(Input::kKinectSkeleton, kinect, "a kinect_skeleton detector");
+  need(Input::kOpenPoseBody25, openpose, "an openpose_body25 detector");
   return missing.empty() ? "" : "needs " + missing;
 }
 

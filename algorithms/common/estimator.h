@@ -28,6 +28,10 @@ enum class Input : std::uint32_t {
   kDepth = 1u << 1,      ///< a depth image registered to the colour camera
   kFisheye = 1u << 2,    ///< a fish-eye camera
   kMultiView = 1u << 3,  ///< more than one camera
+  /// A camera's kinect_skeleton detector channel (CameraObservation::detections).
+  kKinectSkeleton = 1u << 4,
+  /// A camera's openpose_body25 detector channel.
+  kOpenPoseBody25 = 1u << 5,
 };
 using Inputs = std::uint32_t;
 constexpr Inputs operator|(Input a, Input b) {
@@ -36,10 +40,10 @@ constexpr Inputs operator|(Input a, Input b) {
 constexpr bool Has(Inputs set, Input i) { return (set & static_cast<Inputs>(i)) != 0; }
 /// The set holding one input.
 constexpr Inputs InputSet(Input i) { return static_cast<Inputs>(i); }
-/// "rgb", "depth", "fisheye", "multi_view".
+/// "rgb", "depth", "fisheye", "multi_view", "kinect_skeleton", "openpose_body25".
 const char* InputName(Input input);
-inline constexpr Input kAllInputs[] = {Input::kRgb, Input::kDepth, Input::kFisheye,
-                                       Input::kMultiView};
+inline constexpr Input kAllInputs[] = {Input::kRgb,       Input::kDepth,          Input::kFisheye,
+                                       Input::kMultiView, Input::kKinectSkeleton, Input::kOpenPoseBody25};
 /// Empty when the observation has what `inputs` asks for; otherwise says what is missing.
 std::string MissingInputs(Inputs inputs, const Observation& observation);
 

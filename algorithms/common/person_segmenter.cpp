@@ -258,7 +258,6 @@ const std::vector<Eigen::Vector3f>& PersonSegmenter::BandCluster(double low_m, d
 const PersonPoints* PersonSegmenter::FindFor(const Observation& observation,
                                              Estimate* estimate) {
   const PersonPoints& person = Find(observation);
-  estimate->camera_index = std::max(0, person.camera_index);
   if (person.found) return &person;
   estimate->Fail(person.failure, person.failure_detail);
   return nullptr;

@@ -120,9 +120,8 @@ class PersonSegmenter {
   /// Finds the person in `observation`; the result refers into this segmenter's buffers and is
   /// valid until the next call. Never throws: problems are `found = false` with a failure.
   const PersonPoints& Find(const Observation& observation);
-  /// Find, and the start every estimator built on it shares: estimate->camera_index is the
-  /// camera searched (0 when none), and when no person is found the estimate fails with the
-  /// segmenter's failure and the result is nullptr.
+  /// Find, and the start every estimator built on it shares: when no person is found the
+  /// estimate fails with the segmenter's failure and the result is nullptr.
   const PersonPoints* FindFor(const Observation& observation, Estimate* estimate);
   /// The points of the person last found whose height above the floor is in [low_m, high_m]
   /// and that form the largest 8-connected part of that band on the floor grid: a slice of the

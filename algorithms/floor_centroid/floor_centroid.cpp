@@ -32,14 +32,15 @@ common::Estimate FloorCentroidEstimator::Process(const common::Observation& obse
   const common::PersonPoints* found = segmenter_.FindFor(observation, &estimate);
   if (found == nullptr) return estimate;
   const common::PersonPoints& person = *found;
-  estimate.floor_position_world_m =
+  common::PersonEstimate& found_person = estimate.AddPerson(person.camera_index);
+  found_person.floor_position_world_m =
       Eigen::Vector3d(person.centroid_world_m.x(), 0.0, person.centroid_world_m.z());
   if (person.top_height_m < options_.lying_max_height_m) {
-    estimate.posture = common::Posture::kLying;
+    found_person.posture = common::Posture::kLying;
   } else if (person.top_height_m < options_.sitting_max_height_m) {
-    estimate.posture = common::Posture::kSitting;
+    found_person.posture = common::Posture::kSitting;
   } else {
-    estimate.posture = common::Posture::kStanding;
+    found_person.posture = common::Posture::kStanding;
   }
   estimate.valid = true;
   return estimate;

@@ -76,7 +76,7 @@ common::Estimate TorsoPcaEstimator::Process(const common::Observation& observati
   // of a turn to the person's own left.
   const double heading = std::atan2(forward.x(), forward.y());
   const double camera_heading = std::atan2(to_camera.x(), to_camera.y());
-  estimate.torso_yaw_rad = common::WrapAngle(heading - camera_heading);
+  estimate.AddPerson(person.camera_index).torso_yaw_rad = common::WrapAngle(heading - camera_heading);
   estimate.valid = true;
   return estimate;
 }

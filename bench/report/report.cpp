@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -154,6 +155,42 @@ void WriteTiming(const Model& m, Output* out) {
   }
   out->html += HtmlTable(t);
   out->markdown += MarkdownTable(t);
+  // Frames/s against the number of people in view (papers 000 and 002 track several users),
+  // where a scenario has frames with more than one.
+  std::set<int> counts;
+  bool several = false;
+  for (const auto& g : m.scenarios) {
+    for (const Pair& p : g.pairs) {
+      if (!p.timing) continue;
+      const nlohmann::json* by = Find(*p.timing, "by_people_in_view");
+      if (!by || !by->is_object()) continue;
+      for (const auto& [key, value] : by->items()) {
+        counts.insert(std::stoi(key));
+        several = several || std::stoi(key) > 1;
+      }
+    }
+  }
+  if (several) {
+    Table by_people;
+    by_people.header = {"scenario", "estimator"};
+    for (int c : counts) by_people.header.push_back("frames/s, " + std::to_string(c) + (c == 1 ? " person" : " people"));
+    for (const auto& g : m.scenarios) {
+      for (const Pair& p : g.pairs) {
+        if (!p.timing) continue;
+        const nlohmann::json* by = Find(*p.timing, "by_people_in_view");
+        std::vector<Cell> row = {{g.name}, {p.estimator}};
+        for (int c : counts) {
+          const nlohmann::json* at = by ? Find(*by, std::to_string(c).c_str()) : nullptr;
+          const auto v = at ? NumberOf(Find(*at, "frames_per_second")) : std::nullopt;
+          row.push_back({v ? Fixed(*v, 1) : kNone, true});
+        }
+        AddRow(&by_people, row);
+      }
+    }
+    const std::string what = "Frames/s by the number of people in view (the median over the frames with that many).";
+    out->html += "<p>" + HtmlEscape(what) + "</p>\n" + HtmlTable(by_people);
+    out->markdown += what + "\n\n" + MarkdownTable(by_people);
+  }
   Table s;
   s.header = {"scenario", "frames", "render median ms", "wall s", "overlapped frames/s (render + every estimator)"};
   for (const auto& g : m.scenarios) {

@@ -22,18 +22,18 @@ using testing::ReadText;
 common::Estimate FullEstimate(double k) {
   common::Estimate e;
   e.valid = true;
-  e.camera_index = 1;
-  e.torso_yaw_rad = 0.3 * k;
-  e.head_yaw_rad = -2.9;
+  common::PersonEstimate& p = e.AddPerson(1);
+  p.torso_yaw_rad = 0.3 * k;
+  p.head_yaw_rad = -2.9;
   std::array<Eigen::Vector3d, common::kNumJoints> joints;
   for (int j = 0; j < common::kNumJoints; ++j)
     joints[j] = Eigen::Vector3d(0.01 * j, 1.0 + 0.0301 * j * k, -0.5);
-  e.joints_world_m = joints;
+  p.joints_world_m = joints;
   std::array<double, common::kNumArticulatedDof> dof;
   for (int d = 0; d < common::kNumArticulatedDof; ++d) dof[d] = 0.0123 * d - 0.1;
-  e.dof_rad = dof;
-  e.floor_position_world_m = Eigen::Vector3d(1.25, 0.0, -0.75);
-  e.posture = common::Posture::kSitting;
+  p.dof_rad = dof;
+  p.floor_position_world_m = Eigen::Vector3d(1.25, 0.0, -0.75);
+  p.posture = common::Posture::kSitting;
   e.blobs.push_back({3, 0, Eigen::Vector2d(10.5, 20.0 * k), common::BlobClass::kFace});
   e.blobs.push_back({4, 1, Eigen::Vector2d(0.0, 1.25), common::BlobClass::kRightHand});
   return e;
@@ -69,9 +69,13 @@ TEST(EstimateJsonTest, FileRoundTripsWithinTheRounding) {
   EXPECT_EQ(read.frames[3]->failure_detail, "3 objects");
   const double rad_tol = common::DegToRad(1e-6);
   for (int f : {0, 2}) {
-    const common::Estimate& a = *file.frames[f];
-    const common::Estimate& b = *read.frames[f];
-    EXPECT_TRUE(b.valid);
+    const common::Estimate& a_frame = *file.frames[f];
+    const common::Estimate& b_frame = *read.frames[f];
+    EXPECT_TRUE(b_frame.valid);
+    ASSERT_EQ(b_frame.people.size(), 1u);
+    const common::PersonEstimate& a = a_frame.people.front();
+    const common::PersonEstimate& b = b_frame.people.front();
+    EXPECT_EQ(b.track_id, 0);
     EXPECT_EQ(b.camera_index, a.camera_index);
     EXPECT_NEAR(*b.torso_yaw_rad, *a.torso_yaw_rad, rad_tol);
     EXPECT_NEAR(*b.head_yaw_rad, *a.head_yaw_rad, rad_tol);
@@ -83,13 +87,13 @@ TEST(EstimateJsonTest, FileRoundTripsWithinTheRounding) {
     EXPECT_NEAR(b.floor_position_world_m->x(), 1.25, 1e-12);
     EXPECT_NEAR(b.floor_position_world_m->z(), -0.75, 1e-12);
     EXPECT_EQ(*b.posture, common::Posture::kSitting);
-    ASSERT_EQ(b.blobs.size(), 2u);
-    EXPECT_EQ(b.blobs[1].track_id, 4);
-    EXPECT_EQ(b.blobs[1].camera_index, 1);
-    EXPECT_EQ(b.blobs[0].blob_class, common::BlobClass::kFace);
-    EXPECT_EQ(b.blobs[1].blob_class, common::BlobClass::kRightHand);
-    EXPECT_EQ(b.blobs[0].centre_px, a.blobs[0].centre_px);
-    EXPECT_EQ(b.blobs[1].centre_px, Eigen::Vector2d(0.0, 1.25));
+    ASSERT_EQ(b_frame.blobs.size(), 2u);
+    EXPECT_EQ(b_frame.blobs[1].track_id, 4);
+    EXPECT_EQ(b_frame.blobs[1].camera_index, 1);
+    EXPECT_EQ(b_frame.blobs[0].blob_class, common::BlobClass::kFace);
+    EXPECT_EQ(b_frame.blobs[1].blob_class, common::BlobClass::kRightHand);
+    EXPECT_EQ(b_frame.blobs[0].centre_px, a_frame.blobs[0].centre_px);
+    EXPECT_EQ(b_frame.blobs[1].centre_px, Eigen::Vector2d(0.0, 1.25));
   }
   // Writing what was read gives the same bytes: the format is stable.
   const std::string first = ReadText(dir / "est.jsonl");
@@ -150,9 +154,11 @@ TEST(EstimateJsonTest, MinimalLinesAndDefaults) {
   ASSERT_TRUE(ReadEstimatesFile((dir / "est.jsonl").string(), 6, &read, &error)) << error;
   ASSERT_TRUE(read.frames[1]);
   EXPECT_TRUE(read.frames[1]->valid);  // a line is an estimate unless it says otherwise
-  EXPECT_EQ(read.frames[1]->camera_index, 0);
-  EXPECT_NEAR(*read.frames[1]->torso_yaw_rad, common::DegToRad(-90.0), 1e-12);  // wrapped
-  EXPECT_FALSE(read.frames[5]->torso_yaw_rad);
+  ASSERT_EQ(read.frames[1]->people.size(), 1u);
+  EXPECT_EQ(read.frames[1]->people[0].camera_index, 0);
+  EXPECT_NEAR(*read.frames[1]->people[0].torso_yaw_rad, common::DegToRad(-90.0), 1e-12);  // wrapped
+  ASSERT_EQ(read.frames[5]->people.size(), 1u);  // a valid line is one person
+  EXPECT_FALSE(read.frames[5]->people[0].torso_yaw_rad);
   // Without a frame count, the frames end at the last one given.
   ASSERT_TRUE(ReadEstimatesFile((dir / "est.jsonl").string(), -1, &read, &error)) << error;
   EXPECT_EQ(read.frames.size(), 6u);
@@ -310,6 +316,63 @@ TEST(EstimateJsonTest, MalformedFilesNameFileLineAndKey) {
   EXPECT_EQ(error, (dir / "missing.jsonl").string() + ": cannot open");
 }
 
+// Several people: a line lists them under "people", each with its track id; one untracked
+// person keeps the single-person form, so that files of single-person methods do not change.
+TEST(EstimateJsonTest, SeveralPeopleRoundTripAsAListWithTrackIds) {
+  const testing::TempDir dir;
+  EstimatesFile file;
+  file.estimator = "multi";
+  file.outputs = Output::kTorsoYaw | Output::kFloorPosition;
+  file.frames.resize(3);
+  common::Estimate two;
+  two.valid = true;
+  common::PersonEstimate& first = two.AddPerson(0, 7);
+  first.torso_yaw_rad = common::DegToRad(10.0);
+  first.floor_position_world_m = Eigen::Vector3d(-0.5, 0.0, 1.0);
+  common::PersonEstimate& second = two.AddPerson(1, 3);
+  second.head_px = Eigen::Vector2d(320.25, 101.5);
+  file.frames[0] = two;
+  common::Estimate nobody;
+  nobody.valid = true;  // looked, and saw no one
+  file.frames[1] = nobody;
+  std::string error;
+  ASSERT_TRUE(WriteEstimatesFile((dir / "est.jsonl").string(), file, &error)) << error;
+  const std::string text = ReadText(dir / "est.jsonl");
+  EXPECT_NE(text.find(R"({"frame":0,"valid":true,"people":[{"track_id":7,"camera":0,"torso_yaw_deg":10.0,)"
+                      R"("floor_xz_m":[-0.5,1.0]},{"track_id":3,"camera":1,"head_px":[320.25,101.5]}]})"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find(R"({"frame":1,"valid":true,"people":[]})"), std::string::npos) << text;
+
+  EstimatesFile read;
+  ASSERT_TRUE(ReadEstimatesFile((dir / "est.jsonl").string(), 3, &read, &error)) << error;
+  ASSERT_EQ(read.frames[0]->people.size(), 2u);
+  EXPECT_EQ(read.frames[0]->people[0].track_id, 7);
+  EXPECT_EQ(read.frames[0]->people[1].track_id, 3);
+  EXPECT_EQ(read.frames[0]->people[1].camera_index, 1);
+  EXPECT_EQ(*read.frames[0]->people[1].head_px, Eigen::Vector2d(320.25, 101.5));
+  EXPECT_FALSE(read.frames[0]->people[1].torso_yaw_rad);
+  EXPECT_TRUE(read.frames[1]->valid);
+  EXPECT_TRUE(read.frames[1]->people.empty());
+
+  // A line gives its people one way or the other, and a person's keys are checked as a line's.
+  const auto parse_error = [](const std::string& line) {
+    int frame = 0;
+    common::Estimate e;
+    std::string why;
+    EXPECT_FALSE(EstimateFromJson(nlohmann::json::parse(line), Output::kTorsoYaw | Output::kFloorPosition, &frame, &e, &why))
+        << line;
+    return why;
+  };
+  EXPECT_NE(parse_error(R"({"frame":0,"torso_yaw_deg":1,"people":[]})").find("not both"), std::string::npos);
+  EXPECT_EQ(parse_error(R"({"frame":0,"people":[{"camera":0},{"camera":-1}]})"),
+            "people[1].camera: expected a camera index >= 0, got -1");
+  EXPECT_NE(parse_error(R"({"frame":0,"people":[{"frame":3}]})").find("people[0].frame: unknown key"), std::string::npos);
+  EXPECT_NE(parse_error(R"({"frame":0,"people":[{"head_yaw_deg":3}]})").find("people[0].head_yaw_deg: \"head_yaw\" is not among"),
+            std::string::npos);
+  EXPECT_EQ(parse_error(R"({"frame":0,"people":{"camera":0}})"), R"(people: expected an array of person objects, got {"camera":0})");
+}
+
 TEST(EstimateJsonTest, WriterRefusesWhatTheReaderWouldRefuse) {
   const testing::TempDir dir;
   EstimatesFile file;
@@ -326,7 +389,7 @@ TEST(EstimateJsonTest, WriterRefusesWhatTheReaderWouldRefuse) {
   EXPECT_FALSE(fs::exists(dir / "est.jsonl"));
 
   file.frames[1] = common::Estimate{};
-  file.frames[1]->torso_yaw_rad = std::numeric_limits<double>::quiet_NaN();
+  file.frames[1]->AddPerson().torso_yaw_rad = std::numeric_limits<double>::quiet_NaN();
   EXPECT_FALSE(WriteEstimatesFile((dir / "est.jsonl").string(), file, &error));
   EXPECT_NE(error.find("frame 1: torso_yaw_rad: not a finite number"), std::string::npos) << error;
   EXPECT_TRUE(fs::is_empty(dir));

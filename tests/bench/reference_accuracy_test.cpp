@@ -63,9 +63,9 @@ Figures RunEstimators(sim::World* world, int step) {
     const common::Estimate t = torso.Process(observation);
     if (t.valid) {
       ++f.torso_valid;
-      const double truth_rad = truth.views[t.camera_index].torso_yaw_rad;
+      const double truth_rad = truth.views[t.people.at(0).camera_index].torso_yaw_rad;
       if (std::abs(RadToDeg(truth_rad)) <= kTorsoRangeDeg) {
-        const double e = RadToDeg(std::abs(common::WrapAngle(*t.torso_yaw_rad - truth_rad)));
+        const double e = RadToDeg(std::abs(common::WrapAngle(*t.people.at(0).torso_yaw_rad - truth_rad)));
         f.torso_error_sum_deg += e;
         f.torso_error_max_deg = std::max(f.torso_error_max_deg, e);
         ++f.torso_scored;
@@ -74,11 +74,11 @@ Figures RunEstimators(sim::World* world, int step) {
     const common::Estimate p = floor.Process(observation);
     if (p.valid) {
       ++f.floor_valid;
-      const Eigen::Vector2d xz(p.floor_position_world_m->x(), p.floor_position_world_m->z());
+      const Eigen::Vector2d xz(p.people.at(0).floor_position_world_m->x(), p.people.at(0).floor_position_world_m->z());
       const double e = (xz - truth.floor_xz_m).norm();
       f.floor_error_sum_m += e;
       f.floor_error_max_m = std::max(f.floor_error_max_m, e);
-      f.posture_right += *p.posture == truth.posture;
+      f.posture_right += *p.people.at(0).posture == truth.posture;
     }
   }
   return f;

@@ -58,8 +58,7 @@ class NamesCamera final : public common::Estimator {
   common::Estimate Process(const common::Observation&) override {
     common::Estimate e;
     e.valid = true;
-    e.camera_index = camera_;
-    e.torso_yaw_rad = 0.0;
+    e.AddPerson(camera_).torso_yaw_rad = 0.0;
     return e;
   }
 

@@ -31,10 +31,16 @@ std::vector<sim::PersonTruth> Truth(double torso_yaw_deg, double x, double z, bo
   return {p};
 }
 
+// The estimate's one person, added on first use (single-person estimates, as most tests make).
+common::PersonEstimate& One(common::Estimate* e) {
+  if (e->people.empty()) e->AddPerson();
+  return e->people.front();
+}
+
 common::Estimate Yaw(double deg) {
   common::Estimate e;
   e.valid = true;
-  e.torso_yaw_rad = DegToRad(deg);
+  One(&e).torso_yaw_rad = DegToRad(deg);
   return e;
 }
 
@@ -88,11 +94,11 @@ TEST(ScoringTest, FloorPositionAndPosture) {
   SequenceScorer s(Output::kFloorPosition | Output::kPosture);
   common::Estimate e;
   e.valid = true;
-  e.floor_position_world_m = Eigen::Vector3d(0.3, 5.0, 0.4);  // y is ignored
-  e.posture = common::Posture::kStanding;
+  One(&e).floor_position_world_m = Eigen::Vector3d(0.3, 5.0, 0.4);  // y is ignored
+  One(&e).posture = common::Posture::kStanding;
   Add(&s, 0, e, Truth(0, 0, 0));
-  e.floor_position_world_m = Eigen::Vector3d(1.0, 0.0, 1.0);
-  e.posture = common::Posture::kStanding;
+  One(&e).floor_position_world_m = Eigen::Vector3d(1.0, 0.0, 1.0);
+  One(&e).posture = common::Posture::kStanding;
   Add(&s, 1, e, Truth(0, 1.0, 1.0, true, common::Posture::kSitting));
   const auto f = s.Summary();
   EXPECT_NEAR(FigureValue(f, "floor_position.mean_error_m"), 0.25, 1e-12);  // (0.5 + 0) / 2
@@ -103,7 +109,7 @@ TEST(ScoringTest, FloorPositionAndPosture) {
 TEST(ScoringTest, UndeclaredFieldsAreIgnoredAndNoFramesGiveNaN) {
   SequenceScorer s(static_cast<common::Outputs>(Output::kTorsoYaw));
   common::Estimate e = Yaw(5.0);
-  e.floor_position_world_m = Eigen::Vector3d::Zero();  // not declared: not scored
+  One(&e).floor_position_world_m = Eigen::Vector3d::Zero();  // not declared: not scored
   Add(&s, 0, e, Truth(0, 3, 3, /*present=*/false));
   const auto f = s.Summary();
   for (const Figure& fig : f) EXPECT_EQ(fig.name.rfind("floor_position", 0), std::string::npos);
@@ -179,7 +185,7 @@ sim::PersonTruth BlobPerson(int person_id, const std::vector<ViewBoxes>& views) 
 common::Estimate Blobs(const std::vector<common::TrackedBlob>& blobs, int camera = 0) {
   common::Estimate e;
   e.valid = true;
-  e.camera_index = camera;
+  (void)camera;  // blobs name their own cameras
   e.blobs = blobs;
   return e;
 }
@@ -277,13 +283,99 @@ std::vector<sim::PersonTruth> SeenByOneOfTwo(int seen_by) {
   return people;
 }
 
+// Two people, scored per person: the estimates are matched on the floor (CLEAR MOT within
+// the 1 m gate), each true person is scored against their own match, and the tracker's
+// identities are counted.
+std::vector<sim::PersonTruth> TwoPeople(double x1, double x2, bool second_present = true) {
+  std::vector<sim::PersonTruth> people = Truth(0.0, x1, 0.0);
+  people.push_back(Truth(90.0, x2, 0.0, second_present).front());
+  people[1].person_id = 2;
+  return people;
+}
+
+common::Estimate AtFloor(std::vector<std::pair<int, double>> tracks_and_x, double yaw_deg = 0.0) {
+  common::Estimate e;
+  e.valid = true;
+  for (const auto& [track, x] : tracks_and_x) {
+    common::PersonEstimate& p = e.AddPerson(0, track);
+    p.floor_position_world_m = Eigen::Vector3d(x, 0.0, 0.0);
+    p.torso_yaw_rad = DegToRad(yaw_deg);
+  }
+  return e;
+}
+
+TEST(ScoringTest, SeveralPeopleAreMatchedOnTheFloorAndScoredEach) {
+  SequenceScorer s(Output::kFloorPosition | Output::kTorsoYaw);
+  // Frame 0: both found, listed in the other order; person 2's estimate is 0.2 m off.
+  Add(&s, 0, AtFloor({{8, 2.2}, {5, 0.0}}), TwoPeople(0.0, 2.0));
+  // Frame 1: the tracker swaps its ids: two identity switches.
+  Add(&s, 1, AtFloor({{8, 0.0}, {5, 2.0}}), TwoPeople(0.0, 2.0));
+  // Frame 2: person 2 found 1.5 m away (outside the gate: a miss and a false positive).
+  Add(&s, 2, AtFloor({{8, 0.0}, {5, 3.5}}), TwoPeople(0.0, 2.0));
+  // Frame 3: person 2 out of view, nobody estimated for them: nothing missed.
+  Add(&s, 3, AtFloor({{8, 0.0}}), TwoPeople(0.0, 2.0, /*second_present=*/false));
+  const auto f = s.Summary();
+  // 7 true people present, 6 matched.
+  EXPECT_NEAR(FigureValue(f, "detection.dp_percent"), 600.0 / 7.0, 1e-9);
+  EXPECT_DOUBLE_EQ(FigureValue(f, "detection.false_detections"), 1.0);
+  EXPECT_DOUBLE_EQ(FigureValue(f, "tracking.identity_switches"), 2.0);
+  // MOTA = 1 - (1 miss + 1 false positive + 2 switches) / 7.
+  EXPECT_NEAR(FigureValue(f, "tracking.mota_percent"), 100.0 * (1.0 - 4.0 / 7.0), 1e-9);
+  EXPECT_NEAR(FigureValue(f, "tracking.mota_2_people_percent"), 100.0 * (1.0 - 4.0 / 6.0), 1e-9);
+  EXPECT_DOUBLE_EQ(FigureValue(f, "tracking.mota_1_person_percent"), 100.0);
+  // Floor error over the 6 matches: 0.2 once, 0 otherwise.
+  EXPECT_NEAR(FigureValue(f, "floor_position.mean_error_m"), 0.2 / 6.0, 1e-12);
+  // Each person's yaw against their own truth: person 1 faces the camera (0 error), person 2
+  // is turned 90 degrees (the estimates say 0: 90 degrees off), 4 + 2 matches.
+  EXPECT_NEAR(FigureValue(f, "torso_yaw.mean_error_deg"), (4 * 0.0 + 2 * 90.0) / 6.0, 1e-9);
+  const auto frames = s.FramesJson();
+  ASSERT_TRUE(frames[0].contains("people"));
+  EXPECT_EQ(frames[0]["people"][0]["person_id"], 2);
+  EXPECT_EQ(frames[0]["people"][0]["track_id"], 8);
+  EXPECT_NEAR(frames[0]["people"][0]["floor_error_m"].get<double>(), 0.2, 1e-6);
+  EXPECT_EQ(frames[0]["track_id"], 5);  // person 1 at the top level, as single-person results
+  EXPECT_EQ(frames[1]["identity_switches"], 2);
+  EXPECT_EQ(frames[2]["false_positives"], 1);
+  EXPECT_FALSE(frames[2]["people"][0].contains("floor_xz_m"));
+  const auto counts = s.CountsJson();
+  EXPECT_EQ(counts["people_present"], 7);
+  EXPECT_EQ(counts["people_matched"], 6);
+}
+
+TEST(ScoringTest, ImageOnlyAndPositionlessPeopleAreMatchedAsDocumented) {
+  SequenceScorer s(static_cast<common::Outputs>(Output::kTorsoYaw));
+  std::vector<sim::PersonTruth> people = TwoPeople(0.0, 2.0);
+  // Both stand 200 pixels tall in the image; heads at (100, 50) and (400, 60).
+  for (int i = 0; i < 2; ++i) {
+    sim::PersonView& v = people[i].views[0];
+    v.in_view.fill(false);
+    const int head = common::Index(common::Joint::kSkullbase), ankle = common::Index(common::Joint::kLAnkle);
+    v.in_view[head] = v.in_view[ankle] = true;
+    v.joints_px[head] = Eigen::Vector2d(i == 0 ? 100 : 400, i == 0 ? 50 : 60);
+    v.joints_px[ankle] = v.joints_px[head] + Eigen::Vector2d(0, 200);
+  }
+  // The gate is 0.2 x 200 = 40 pixels: (130, 50) is person 1's, (400, 110) is nobody's.
+  common::Estimate e;
+  e.valid = true;
+  e.AddPerson(0, 1).head_px = Eigen::Vector2d(130, 50);
+  e.AddPerson(0, 2).head_px = Eigen::Vector2d(400, 110);
+  Add(&s, 0, e, people);
+  // Without any position, a person can only be matched when one person is present.
+  Add(&s, 1, Yaw(0.0), people);
+  Add(&s, 2, Yaw(0.0), TwoPeople(0.0, 2.0, /*second_present=*/false));
+  const auto counts = s.CountsJson();
+  EXPECT_EQ(counts["people_present"], 5);
+  EXPECT_EQ(counts["people_matched"], 2);  // frame 0's person 1, frame 2's person 1
+  EXPECT_EQ(counts["false_detections"], 2);  // frame 0's second head, frame 1's estimate
+}
+
 // The loophole of issue 8: "person present" was decided in the camera the estimate names, so
 // an estimate naming a camera that shows nobody turned its frame into a false detection, out
 // of DP and out of the error figures. Present is now wherever any camera sees the person.
 TEST(ScoringTest, PresentWhereverAnyCameraTheEstimatorWasGivenSeesThePerson) {
   SequenceScorer s(static_cast<common::Outputs>(Output::kTorsoYaw));
   common::Estimate names_empty_camera = Yaw(30.0);
-  names_empty_camera.camera_index = 1;                 // camera 1 shows nobody
+  One(&names_empty_camera).camera_index = 1;                 // camera 1 shows nobody
   Add(&s, 0, names_empty_camera, SeenByOneOfTwo(0));  // present: scored, 30 degrees off
   Add(&s, 1, Yaw(10.0), SeenByOneOfTwo(1));            // names camera 0, empty: still scored
   Add(&s, 2, std::nullopt, SeenByOneOfTwo(1));         // a miss where only camera 1 sees her
@@ -308,10 +400,10 @@ TEST(ScoringTest, JointsAreScoredWhereAnyCameraSeesThem) {
   people[0].views[1].visible.fill(true);  // camera 1 sees every joint, camera 0 none
   common::Estimate e;
   e.valid = true;
-  e.camera_index = 0;
+  One(&e).camera_index = 0;
   std::array<Eigen::Vector3d, common::kNumJoints> joints;
   joints.fill(Eigen::Vector3d(0.2, 0, 0));  // 0.2 m from the truth (all at the origin)
-  e.joints_world_m = joints;
+  One(&e).joints_world_m = joints;
   Add(&s, 0, e, people);
   EXPECT_NEAR(FigureValue(s.Summary(), "joints.ade_m"), 0.2, 1e-12);
 }
@@ -320,16 +412,16 @@ TEST(ScoringTest, AnEstimateNamingACameraThatDoesNotExistIsRefused) {
   SequenceScorer s(static_cast<common::Outputs>(Output::kTorsoYaw));
   std::string error;
   common::Estimate e = Yaw(0.0);
-  e.camera_index = 2;
+  One(&e).camera_index = 2;
   EXPECT_FALSE(s.Add(7, e, SeenByOneOfTwo(0), 2, &error));
   EXPECT_NE(error.find("frame 7"), std::string::npos) << error;
   EXPECT_NE(error.find("camera 2"), std::string::npos) << error;
   EXPECT_NE(error.find("2 cameras"), std::string::npos) << error;
-  e.camera_index = -1;
+  One(&e).camera_index = -1;
   EXPECT_FALSE(s.Add(7, e, SeenByOneOfTwo(0), 2, &error));
   EXPECT_NE(error.find("camera -1"), std::string::npos) << error;
   // A blob in a camera that does not exist is refused too.
-  e.camera_index = 0;
+  One(&e).camera_index = 0;
   common::TrackedBlob blob;
   blob.track_id = 4;
   blob.camera_index = 3;
@@ -341,7 +433,7 @@ TEST(ScoringTest, AnEstimateNamingACameraThatDoesNotExistIsRefused) {
   // An invalid estimate's fields are ignored, its camera index too.
   common::Estimate failed;
   failed.Fail(common::Failure::kNoPersonFound);
-  failed.camera_index = 9;
+  One(&failed).camera_index = 9;
   EXPECT_TRUE(s.Add(8, failed, SeenByOneOfTwo(0), 2, &error)) << error;
   EXPECT_EQ(s.frames(), 1);
 }

@@ -22,15 +22,15 @@ TEST(FloorCentroidTest, FloorPositionIsTheCentroidOfTheVisibleSurface) {
   FloorCentroidEstimator estimator{FloorCentroidEstimator::Options{}};
   const auto e = estimator.Process(ObserveWithKinect(BoxPerson(0.8, -0.6, 0.0)));
   ASSERT_TRUE(e.valid) << common::FailureText(e);
-  ASSERT_TRUE(e.floor_position_world_m.has_value());
-  const Eigen::Vector3d& p = *e.floor_position_world_m;
+  ASSERT_TRUE(e.people.at(0).floor_position_world_m.has_value());
+  const Eigen::Vector3d& p = *e.people.at(0).floor_position_world_m;
   EXPECT_EQ(p.y(), 0.0);
   EXPECT_NEAR(p.x(), 0.8, 0.05);
   // The camera sees the front (z = -0.48 to -0.5) and a side: the centroid lies between the
   // body's axis and its front, the bias the header describes.
   EXPECT_GT(p.z(), -0.6);
   EXPECT_LT(p.z(), -0.47);
-  EXPECT_EQ(e.posture, common::Posture::kStanding);
+  EXPECT_EQ(e.people.at(0).posture, common::Posture::kStanding);
 }
 
 TEST(FloorCentroidTest, PostureFromTheTopHeight) {
@@ -39,7 +39,7 @@ TEST(FloorCentroidTest, PostureFromTheTopHeight) {
     estimator.Reset(common::Background{});
     const auto e = estimator.Process(ObserveWithKinect(boxes));
     EXPECT_TRUE(e.valid) << common::FailureText(e);
-    return e.posture.value_or(common::Posture::kStanding);
+    return e.people.at(0).posture.value_or(common::Posture::kStanding);
   };
   // The shortest avatar standing (1.52 m) and the tallest (1.90 m).
   EXPECT_EQ(posture_of(BoxPerson(0.0, 0.0, 0.0, 1.52)), common::Posture::kStanding);
@@ -63,7 +63,7 @@ TEST(FloorCentroidTest, ThresholdsAreOptions) {
   FloorCentroidEstimator estimator(options);
   const auto e = estimator.Process(ObserveWithKinect(BoxPerson(0.0, 0.0, 0.0, 1.75)));
   ASSERT_TRUE(e.valid) << common::FailureText(e);
-  EXPECT_EQ(e.posture, common::Posture::kSitting);  // 1.75 m is below the raised threshold
+  EXPECT_EQ(e.people.at(0).posture, common::Posture::kSitting);  // 1.75 m is below the raised threshold
 
   EXPECT_FALSE(common::SetOptionField(options.Fields(), "sitting_height", "1", &error));
   EXPECT_NE(error.find("sitting_max_height_m"), std::string::npos) << error;  // the list
@@ -82,8 +82,7 @@ TEST(FloorCentroidTest, NoPersonIsAnInvalidEstimateWithAReason) {
   FloorCentroidEstimator estimator{FloorCentroidEstimator::Options{}};
   const auto e = estimator.Process(ObserveWithKinect({}));
   EXPECT_FALSE(e.valid);
-  EXPECT_FALSE(e.floor_position_world_m.has_value());
-  EXPECT_FALSE(e.posture.has_value());
+  EXPECT_TRUE(e.people.empty());
   EXPECT_EQ(e.failure, common::Failure::kNoPersonFound);
   EXPECT_FALSE(e.failure_detail.empty());
 }

@@ -37,15 +37,15 @@ TEST(TorsoPcaTest, FlatPersonTurningFacingTheCameraGivesItsYawWithTheSign) {
   for (const double yaw_deg : {-75.0, -45.0, -20.0, 0.0, 10.0, 30.0, 60.0}) {
     const common::Estimate e = estimator.Process(ObserveWithKinect(FlatPerson(DegToRad(yaw_deg))));
     ASSERT_TRUE(e.valid) << yaw_deg << ": " << common::FailureText(e);
-    ASSERT_TRUE(e.torso_yaw_rad.has_value());
-    EXPECT_EQ(e.camera_index, 0);
+    ASSERT_TRUE(e.people.at(0).torso_yaw_rad.has_value());
+    EXPECT_EQ(e.people.at(0).camera_index, 0);
     // Its 5 cm thickness still shows a little side as it turns (measured: 1.3 degrees at 45,
     // 3.2 at 75).
-    EXPECT_LT(YawErrorDeg(*e.torso_yaw_rad, DegToRad(yaw_deg)),
+    EXPECT_LT(YawErrorDeg(*e.people.at(0).torso_yaw_rad, DegToRad(yaw_deg)),
               std::abs(yaw_deg) > 45.0 ? 4.0 : 2.0)
-        << yaw_deg << " gave " << RadToDeg(*e.torso_yaw_rad);
+        << yaw_deg << " gave " << RadToDeg(*e.people.at(0).torso_yaw_rad);
     if (yaw_deg != 0.0) {
-      EXPECT_EQ(*e.torso_yaw_rad > 0.0, yaw_deg > 0.0) << yaw_deg;
+      EXPECT_EQ(*e.people.at(0).torso_yaw_rad > 0.0, yaw_deg > 0.0) << yaw_deg;
     }
   }
 }
@@ -58,11 +58,11 @@ TEST(TorsoPcaTest, ThickBoxPersonIsPulledTowardsFacingTheCamera) {
   for (const double yaw_deg : {-70.0, -45.0, 30.0, 60.0}) {
     const auto e = estimator.Process(ObserveWithKinect(BoxPerson(0.0, 0.0, DegToRad(yaw_deg))));
     ASSERT_TRUE(e.valid) << common::FailureText(e);
-    const double got_deg = RadToDeg(*e.torso_yaw_rad);
+    const double got_deg = RadToDeg(*e.people.at(0).torso_yaw_rad);
     EXPECT_EQ(got_deg > 0.0, yaw_deg > 0.0) << yaw_deg << " gave " << got_deg;
     EXPECT_LT(std::abs(got_deg), std::abs(yaw_deg)) << yaw_deg << " gave " << got_deg;
     // Measured: 7 to 21 degrees short (30 gives 23, 70 gives 49).
-    EXPECT_LT(YawErrorDeg(*e.torso_yaw_rad, DegToRad(yaw_deg)), 25.0)
+    EXPECT_LT(YawErrorDeg(*e.people.at(0).torso_yaw_rad, DegToRad(yaw_deg)), 25.0)
         << yaw_deg << " gave " << got_deg;
   }
 }
@@ -74,7 +74,7 @@ TEST(TorsoPcaTest, YawIsRelativeToTheCameraWhereverItIs) {
   const auto e = estimator.Process(
       ObserveWithKinect(BoxPerson(0.0, 0.0, DegToRad(120.0), 1.75, 0.25), {3.0, 0.0}));
   ASSERT_TRUE(e.valid) << common::FailureText(e);
-  EXPECT_LT(YawErrorDeg(*e.torso_yaw_rad, DegToRad(30.0)), 3.0) << RadToDeg(*e.torso_yaw_rad);
+  EXPECT_LT(YawErrorDeg(*e.people.at(0).torso_yaw_rad, DegToRad(30.0)), 3.0) << RadToDeg(*e.people.at(0).torso_yaw_rad);
 }
 
 TEST(TorsoPcaTest, ABackIsReportedAsTheFrontInTheCameraHemisphere) {
@@ -83,15 +83,15 @@ TEST(TorsoPcaTest, ABackIsReportedAsTheFrontInTheCameraHemisphere) {
   TorsoPcaEstimator estimator{TorsoPcaEstimator::Options{}};
   const auto e = estimator.Process(ObserveWithKinect(FlatPerson(DegToRad(210.0))));
   ASSERT_TRUE(e.valid) << common::FailureText(e);
-  EXPECT_LE(std::abs(*e.torso_yaw_rad), common::kPi / 2);
-  EXPECT_LT(YawErrorDeg(*e.torso_yaw_rad, DegToRad(30.0)), 3.0) << RadToDeg(*e.torso_yaw_rad);
+  EXPECT_LE(std::abs(*e.people.at(0).torso_yaw_rad), common::kPi / 2);
+  EXPECT_LT(YawErrorDeg(*e.people.at(0).torso_yaw_rad, DegToRad(30.0)), 3.0) << RadToDeg(*e.people.at(0).torso_yaw_rad);
 }
 
 TEST(TorsoPcaTest, NoPersonOrTooFewTorsoPointsIsAnInvalidEstimateWithAReason) {
   TorsoPcaEstimator estimator{TorsoPcaEstimator::Options{}};
   const auto nobody = estimator.Process(ObserveWithKinect({}));
   EXPECT_FALSE(nobody.valid);
-  EXPECT_FALSE(nobody.torso_yaw_rad.has_value());
+  EXPECT_FALSE(!nobody.people.empty());
   EXPECT_EQ(nobody.failure, common::Failure::kNoPersonFound) << common::FailureText(nobody);
 
   TorsoPcaEstimator::Options options;
@@ -115,11 +115,11 @@ TEST(TorsoPcaTest, ResetForgetsTheTrackedPerson) {
   ASSERT_TRUE(estimator.Process(ObserveWithKinect(far_person)).valid);
   const auto tracked = estimator.Process(ObserveWithKinect(both));
   ASSERT_TRUE(tracked.valid);
-  EXPECT_GT(*tracked.torso_yaw_rad, 0.0);  // still the far person, turned to their left
+  EXPECT_GT(*tracked.people.at(0).torso_yaw_rad, 0.0);  // still the far person, turned to their left
   estimator.Reset(common::Background{});
   const auto acquired = estimator.Process(ObserveWithKinect(both));
   ASSERT_TRUE(acquired.valid);
-  EXPECT_LT(*acquired.torso_yaw_rad, 0.0);  // the nearest, turned to their right
+  EXPECT_LT(*acquired.people.at(0).torso_yaw_rad, 0.0);  // the nearest, turned to their right
 }
 
 TEST(TorsoPcaTest, OptionsAreSetByNameWithTheSegmenterPrefix) {

@@ -39,7 +39,7 @@ class ConstantYawEstimator final : public common::DescribedEstimator<ConstantYaw
   common::Estimate Process(const common::Observation&) override {
     common::Estimate estimate;
     estimate.valid = true;
-    estimate.torso_yaw_rad = options_.yaw_deg * 3.14159265358979323846 / 180.0;
+    estimate.AddPerson().torso_yaw_rad = options_.yaw_deg * 3.14159265358979323846 / 180.0;
     return estimate;
   }
 };
