@@ -4,6 +4,7 @@
 #include <cassert>
 
 #include "algorithms/floor_centroid/floor_centroid.h"
+#include "algorithms/kinect_skeleton/kinect_skeleton.h"
 #include "algorithms/torso_pca/torso_pca.h"
 
 namespace posebench::bench {
@@ -14,6 +15,7 @@ namespace {
 std::vector<EstimatorInfo> BuiltInEstimators() {
   return {
       MakeEstimatorInfo<floor_centroid::FloorCentroidEstimator>(),
+      MakeEstimatorInfo<kinect_skeleton::KinectSkeletonEstimator>(),
       MakeEstimatorInfo<torso_pca::TorsoPcaEstimator>(),
   };
 }

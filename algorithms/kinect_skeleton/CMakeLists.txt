@@ -1,0 +1,1 @@
+posebench_add_estimator(kinect_skeleton kinect_skeleton.cpp)
