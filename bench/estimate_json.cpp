@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -79,6 +80,7 @@ constexpr LineKey kPersonKeys[] = {
     {"torso_yaw_deg", Output::kTorsoYaw},
     {"head_yaw_deg", Output::kHeadYaw},
     {"joints_world_m", Output::kJoints},
+    {"joints_px", Output::kImageJoints},
     {"dof_deg", Output::kJointAngles},
     {"floor_xz_m", Output::kFloorPosition},
     {"posture", Output::kPosture},
@@ -288,6 +290,19 @@ bool PersonToJson(const common::PersonEstimate& e, common::Outputs outputs, cons
     }
     line["joints_world_m"] = joints;
   }
+  if (e.joints_px) {
+    if (!declared(Output::kImageJoints, "joints_px")) return false;
+    // The joints the method gives: a 2D detector gives some of them, NaN for the rest.
+    ordered_json joints = ordered_json::object();
+    for (int j = 0; j < common::kNumJoints; ++j) {
+      const Eigen::Vector2d& p = (*e.joints_px)[j];
+      if (std::isnan(p.x()) || std::isnan(p.y())) continue;
+      double x = 0.0, y = 0.0;
+      if (!finite(p.x(), "joints_px", &x) || !finite(p.y(), "joints_px", &y)) return false;
+      joints[JointNameOf(j)] = ordered_json::array({x, y});
+    }
+    line["joints_px"] = joints;
+  }
   if (e.dof_rad) {
     if (!declared(Output::kJointAngles, "dof_rad")) return false;
     ordered_json dof;
@@ -407,6 +422,29 @@ bool PersonFromJson(const json& object, const std::string& prefix, common::Perso
       return false;
     }
     out->joints_world_m = joints;
+  }
+  if (object.contains("joints_px")) {
+    // Any subset of the joints, by name; the others stay NaN (not given).
+    const json& value = object["joints_px"];
+    const std::string k = key("joints_px");
+    if (!value.is_object()) return JsonFail(k, "an object of H-anim joint names", value, error);
+    std::array<Eigen::Vector2d, common::kNumJoints> joints;
+    joints.fill(Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
+    for (const auto& item : value.items()) {
+      int index = -1;
+      for (int j = 0; j < common::kNumJoints && index < 0; ++j) {
+        if (item.key() == JointNameOf(j)) index = j;
+      }
+      if (index < 0) {
+        *error = JsonKey(k, item.key()) + ": unknown name (expected the H-anim joints: " +
+                 NameList(common::kNumJoints, JointNameOf) + ")";
+        return false;
+      }
+      double xy[2];
+      if (!JsonNumbers(item.value(), JsonKey(k, item.key()), 2, xy, error)) return false;
+      joints[index] = Eigen::Vector2d(xy[0], xy[1]);
+    }
+    out->joints_px = joints;
   }
   if (object.contains("dof_deg")) {
     std::array<double, common::kNumArticulatedDof> dof{};

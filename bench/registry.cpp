@@ -5,6 +5,7 @@
 
 #include "algorithms/floor_centroid/floor_centroid.h"
 #include "algorithms/kinect_skeleton/kinect_skeleton.h"
+#include "algorithms/openpose_body25/openpose_body25.h"
 #include "algorithms/torso_pca/torso_pca.h"
 
 namespace posebench::bench {
@@ -16,6 +17,7 @@ std::vector<EstimatorInfo> BuiltInEstimators() {
   return {
       MakeEstimatorInfo<floor_centroid::FloorCentroidEstimator>(),
       MakeEstimatorInfo<kinect_skeleton::KinectSkeletonEstimator>(),
+      MakeEstimatorInfo<openpose_body25::OpenPoseBody25Estimator>(),
       MakeEstimatorInfo<torso_pca::TorsoPcaEstimator>(),
   };
 }

@@ -58,6 +58,18 @@ std::optional<Eigen::Vector2d> FloorXz(const common::PersonEstimate& e, common::
   return std::nullopt;
 }
 
+// A person's height in an image: the vertical extent of their joints in view, at least 20
+// pixels (a person barely in view still gets a usable gate).
+double ImageHeightPx(const sim::PersonView& v) {
+  double top = kInf, bottom = -kInf;
+  for (int k = 0; k < common::kNumJoints; ++k) {
+    if (!v.in_view[k]) continue;
+    top = std::min(top, v.joints_px[k].y());
+    bottom = std::max(bottom, v.joints_px[k].y());
+  }
+  return std::max(20.0, bottom - top);
+}
+
 bool HasPosition(const common::PersonEstimate& e, common::Outputs outputs) {
   return FloorXz(e, outputs) || e.head_px;
 }
@@ -71,14 +83,7 @@ double SequenceScorer::MatchDistance(const common::PersonEstimate& e, const sim:
     const sim::PersonView& v = p.views[static_cast<std::size_t>(e.camera_index)];
     const int head = common::Index(common::Joint::kSkullbase);
     if (!v.in_view[head]) return kInf;
-    double top = kInf, bottom = -kInf;
-    for (int k = 0; k < common::kNumJoints; ++k) {
-      if (!v.in_view[k]) continue;
-      top = std::min(top, v.joints_px[k].y());
-      bottom = std::max(bottom, v.joints_px[k].y());
-    }
-    const double height_px = std::max(20.0, bottom - top);
-    return (*e.head_px - v.joints_px[head]).norm() / (options_.image_gate_fraction * height_px);
+    return (*e.head_px - v.joints_px[head]).norm() / (options_.image_gate_fraction * ImageHeightPx(v));
   }
   // No position: only the one person there can be it.
   return !has_position && people_present == 1 ? 1.0 : kInf;
@@ -182,6 +187,13 @@ bool SequenceScorer::Add(int frame_index, const std::optional<common::Estimate>&
     if (common::Has(outputs_, Output::kPosture)) u.posture = e->posture;
     if (u.joints) u.joints->estimate_m = e->joints_world_m;
     if (u.dof) u.dof->estimate_rad = e->dof_rad;
+    if (common::Has(outputs_, Output::kImageJoints)) {
+      u.image_joints = std::make_unique<Unit::ImageJoints>();
+      u.image_joints->estimate_px = e->joints_px;
+      u.image_joints->truth_px = v.joints_px;
+      u.image_joints->visible = v.visible;
+      u.image_joints->height_px = ImageHeightPx(v);
+    }
   }
 
   if (common::Has(outputs_, Output::kBlobs)) {
@@ -351,6 +363,26 @@ std::vector<Figure> SequenceScorer::Summary() const {
                      s.per_dof[static_cast<std::size_t>(d)].mean_error_deg, "deg", true});
     }
   }
+  if (common::Has(outputs_, Output::kImageJoints)) {
+    // Over the matched people's joints that the estimate gives and the camera sees.
+    std::vector<double> errors_px;
+    int correct = 0;
+    for (const Unit* f : scored) {
+      if (!f->image_joints || !f->image_joints->estimate_px) continue;
+      const Unit::ImageJoints& j = *f->image_joints;
+      for (int k = 0; k < common::kNumJoints; ++k) {
+        const Eigen::Vector2d& p = (*j.estimate_px)[k];
+        if (!j.visible[k] || !p.allFinite()) continue;
+        const double error = (p - j.truth_px[k]).norm();
+        errors_px.push_back(error);
+        correct += error <= options_.image_pck_fraction * j.height_px;
+      }
+    }
+    const metrics::ErrorStats stats = metrics::Summarize(errors_px);
+    out.push_back({"image_joints.pck_percent", metrics::Percent(correct, stats.count), "%", false});
+    out.push_back({"image_joints.mean_error_px", stats.mean, "px", true});
+    out.push_back({"image_joints.median_error_px", stats.median, "px", true});
+  }
   if (common::Has(outputs_, Output::kFloorPosition)) {
     std::vector<std::optional<Eigen::Vector3d>> e;
     std::vector<Eigen::Vector3d> t;
@@ -443,6 +475,17 @@ nlohmann::json SequenceScorer::PersonJson(const Unit& u) const {
       ++n;
     }
     j["joints_mean_error_m"] = n > 0 ? Num(sum / n) : json(nullptr);
+  }
+  if (u.image_joints && u.image_joints->estimate_px) {
+    const Unit::ImageJoints& jt = *u.image_joints;
+    double sum = 0;
+    int n = 0;
+    for (int k = 0; k < common::kNumJoints; ++k) {
+      if (!jt.visible[k] || !(*jt.estimate_px)[k].allFinite()) continue;
+      sum += ((*jt.estimate_px)[k] - jt.truth_px[k]).norm();
+      ++n;
+    }
+    j["image_joints_mean_error_px"] = n > 0 ? Num(sum / n) : json(nullptr);
   }
   if (u.dof && u.dof->estimate_rad) {
     double sum = 0;

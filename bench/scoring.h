@@ -25,6 +25,9 @@
 // (papers 000, 001, 003, 004); DP, and "detection." and "tracking." figures, over the present
 // people of every frame. With one person this is the single-person scoring of before: DP over
 // the frames with the person present, errors over the frames with an estimate.
+// Image joints (PersonEstimate::joints_px, a 2D keypoint detector's) are scored in the camera
+// the estimate names, over the joints it gives that camera sees: PCK at image_pck_fraction of
+// the true person's height in that image, and the pixel error.
 // Torso and head yaw are scored only while the person is upright (standing or sitting): the
 // forward direction of a lying body points at the ceiling and its yaw is not defined.
 //
@@ -74,6 +77,10 @@ struct ScoringOptions {
   /// image (the vertical extent of their joints in view, at least 20 pixels): 0.2 is about a
   /// head's height, a half-width of a body. Dimensionless.
   double image_gate_fraction = 0.2;
+  /// PCK threshold for image joints, as a fraction of the true person's height in the image
+  /// (as the gate): 0.05 of a 1.75 m person is about 9 cm, half a head's height, the scale of
+  /// PCKh@0.5 (Andriluka et al. 2014, MPII). Dimensionless.
+  double image_pck_fraction = 0.05;
   bool IsValid(std::string* error) const;
 };
 
@@ -130,8 +137,16 @@ class SequenceScorer {
       std::optional<metrics::ArticulatedAngles> estimate_rad;
       metrics::ArticulatedAngles truth_rad{};
     };
+    // Image joints, in the camera of the matched estimate (truth from that camera's view).
+    struct ImageJoints {
+      std::optional<std::array<Eigen::Vector2d, common::kNumJoints>> estimate_px;
+      std::array<Eigen::Vector2d, common::kNumJoints> truth_px{};
+      std::array<bool, common::kNumJoints> visible{};
+      double height_px = 0.0;  ///< the true person's height in that image (ImageHeightPx)
+    };
     std::unique_ptr<Joints> joints;
     std::unique_ptr<JointAngles> dof;
+    std::unique_ptr<ImageJoints> image_joints;  ///< matched, for an estimator that gives them
   };
   struct Frame {
     int index = 0;

@@ -26,6 +26,7 @@ enum class Output : std::uint32_t {
   kFloorPosition = 1u << 4,  ///< Estimate::floor_position_world_m
   kPosture = 1u << 5,        ///< Estimate::posture
   kBlobs = 1u << 6,          ///< Estimate::blobs
+  kImageJoints = 1u << 7,    ///< PersonEstimate::joints_px
 };
 using Outputs = std::uint32_t;
 constexpr Outputs operator|(Output a, Output b) {
@@ -36,13 +37,13 @@ constexpr Outputs operator|(Outputs a, Output b) { return a | static_cast<Output
 constexpr Outputs OutputSet(Output o) { return static_cast<Outputs>(o); }
 constexpr bool Has(Outputs set, Output o) { return (set & static_cast<Outputs>(o)) != 0; }
 /// Stable lower-case names ("torso_yaw", "head_yaw", "joints", "joint_angles", "floor_position",
-/// "posture", "blobs"), used in results files and the external protocol.
+/// "posture", "blobs", "image_joints"), used in results files and the external protocol.
 const char* OutputName(Output output);
 std::optional<Output> OutputFromName(const std::string& name);
 inline constexpr Output kAllOutputs[] = {Output::kTorsoYaw, Output::kHeadYaw,
                                          Output::kJoints,   Output::kJointAngles,
                                          Output::kFloorPosition, Output::kPosture,
-                                         Output::kBlobs};
+                                         Output::kBlobs, Output::kImageJoints};
 
 /// Paper 002's skin-blob classes. "Left" and "right" are the person's own, not the image's.
 enum class BlobClass : std::uint8_t { kFace, kLeftHand, kRightHand };
@@ -107,6 +108,10 @@ struct PersonEstimate {
   /// The person's position on the floor, world frame, metres (y is ignored by the metric).
   std::optional<Eigen::Vector3d> floor_position_world_m;
   std::optional<Posture> posture;
+  /// The 17 H-anim joints in image camera_index, pixels (OpenCV convention: (0, 0) is the
+  /// centre of the top-left pixel); a joint the method does not give is NaN (a 2D keypoint
+  /// detector gives some of them only).
+  std::optional<std::array<Eigen::Vector2d, kNumJoints>> joints_px;
   /// Where the head is in image camera_index, pixels (OpenCV convention): how the scorer
   /// matches people for a method that knows nothing in 3D (bench/scoring.h). Not scored.
   std::optional<Eigen::Vector2d> head_px;

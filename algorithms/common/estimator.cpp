@@ -11,6 +11,7 @@ const char* OutputName(Output output) {
     case Output::kFloorPosition: return "floor_position";
     case Output::kPosture: return "posture";
     case Output::kBlobs: return "blobs";
+    case Output::kImageJoints: return "image_joints";
   }
   return "unknown";
 }

@@ -373,6 +373,29 @@ TEST(EstimateJsonTest, SeveralPeopleRoundTripAsAListWithTrackIds) {
   EXPECT_EQ(parse_error(R"({"frame":0,"people":{"camera":0}})"), R"(people: expected an array of person objects, got {"camera":0})");
 }
 
+// Image joints: any subset of the 17 joints by name; the rest stay NaN (not given).
+TEST(EstimateJsonTest, ImageJointsAreASubsetByName) {
+  const auto outputs = static_cast<common::Outputs>(Output::kImageJoints);
+  common::Estimate e;
+  e.valid = true;
+  std::array<Eigen::Vector2d, common::kNumJoints> joints;
+  joints.fill(Eigen::Vector2d::Constant(std::nan("")));
+  joints[common::Index(common::Joint::kLWrist)] = Eigen::Vector2d(12.5, 300.25);
+  e.AddPerson(0).joints_px = joints;
+  nlohmann::ordered_json line;
+  std::string error;
+  ASSERT_TRUE(EstimateToJson(0, e, outputs, &line, &error)) << error;
+  EXPECT_EQ(line.dump(), R"({"frame":0,"valid":true,"camera":0,"joints_px":{"l_wrist":[12.5,300.25]}})");
+  int frame = -1;
+  common::Estimate read;
+  ASSERT_TRUE(EstimateFromJson(nlohmann::json::parse(line.dump()), outputs, &frame, &read, &error)) << error;
+  const auto& got = *read.people.at(0).joints_px;
+  EXPECT_EQ(got[common::Index(common::Joint::kLWrist)], Eigen::Vector2d(12.5, 300.25));
+  EXPECT_TRUE(std::isnan(got[common::Index(common::Joint::kRWrist)].x()));
+  EXPECT_FALSE(EstimateFromJson(nlohmann::json::parse(R"({"frame":0,"joints_px":{"l_toe":[1,2]}})"), outputs, &frame, &read, &error));
+  EXPECT_NE(error.find("joints_px.l_toe: unknown name"), std::string::npos) << error;
+}
+
 TEST(EstimateJsonTest, WriterRefusesWhatTheReaderWouldRefuse) {
   const testing::TempDir dir;
   EstimatesFile file;

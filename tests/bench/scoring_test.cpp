@@ -369,6 +369,33 @@ TEST(ScoringTest, ImageOnlyAndPositionlessPeopleAreMatchedAsDocumented) {
   EXPECT_EQ(counts["false_detections"], 2);  // frame 0's second head, frame 1's estimate
 }
 
+// Image joints (a 2D keypoint detector): PCK at 0.05 of the person's image height over the
+// joints the estimate gives and the camera sees, and the pixel error.
+TEST(ScoringTest, ImageJointsArePckOverGivenVisibleJoints) {
+  SequenceScorer s(static_cast<common::Outputs>(Output::kImageJoints));
+  std::vector<sim::PersonTruth> people = Truth(0.0, 0.0, 0.0);
+  sim::PersonView& v = people[0].views[0];
+  v.in_view.fill(true);
+  v.visible.fill(true);
+  v.visible[common::Index(common::Joint::kRKnee)] = false;  // hidden: not scored
+  for (int k = 0; k < common::kNumJoints; ++k) v.joints_px[k] = Eigen::Vector2d(100.0, 10.0 * k);  // 160 px tall
+  common::Estimate e;
+  e.valid = true;
+  common::PersonEstimate& p = e.AddPerson();
+  p.head_px = v.joints_px[common::Index(common::Joint::kSkullbase)];
+  std::array<Eigen::Vector2d, common::kNumJoints> joints;
+  joints.fill(Eigen::Vector2d::Constant(std::nan("")));
+  joints[common::Index(common::Joint::kLWrist)] = v.joints_px[common::Index(common::Joint::kLWrist)] + Eigen::Vector2d(3, 4);   // 5 px: within 8
+  joints[common::Index(common::Joint::kRWrist)] = v.joints_px[common::Index(common::Joint::kRWrist)] + Eigen::Vector2d(0, 12);  // 12 px: not
+  joints[common::Index(common::Joint::kRKnee)] = Eigen::Vector2d(0, 0);  // hidden in the truth
+  p.joints_px = joints;
+  Add(&s, 0, e, people);
+  const auto f = s.Summary();
+  EXPECT_DOUBLE_EQ(FigureValue(f, "image_joints.pck_percent"), 50.0);
+  EXPECT_DOUBLE_EQ(FigureValue(f, "image_joints.mean_error_px"), 8.5);
+  EXPECT_DOUBLE_EQ(s.FramesJson()[0]["image_joints_mean_error_px"].get<double>(), 8.5);
+}
+
 // The loophole of issue 8: "person present" was decided in the camera the estimate names, so
 // an estimate naming a camera that shows nobody turned its frame into a false detection, out
 // of DP and out of the error figures. Present is now wherever any camera sees the person.

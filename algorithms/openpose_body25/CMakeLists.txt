@@ -1,0 +1,1 @@
+posebench_add_estimator(openpose_body25 openpose_body25.cpp)
