@@ -1,5 +1,6 @@
 #include "sim/scenario/scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -10,6 +11,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "algorithms/common/nearest_names.h"
+#include "algorithms/common/option_fields.h"
 #include "algorithms/common/rotation.h"
 #include "sim/data_root.h"
 #include "sim/motion/bvh_joint_map.h"
@@ -123,6 +126,84 @@ void ParseBody(CheckedMap& person, PersonSpec* p) {
   m.Finish();
 }
 
+std::string JoinNames(const std::vector<std::string>& names) {
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  return list;
+}
+
+// "unknown WHAT 'typed' (nearest: a, b; expected one of: ...)".
+std::string UnknownName(const std::string& what, const std::string& typed,
+                        const std::vector<std::string>& valid) {
+  const std::string near = JoinNames(common::NearestNames(typed, valid, 3));
+  return "unknown " + what + " '" + typed + "' (" + (near.empty() ? "" : "nearest: " + near + "; ") +
+         "expected one of: " + JoinNames(valid) + ")";
+}
+
+// One detector's options from its mapping's keys other than `name`, set through the Options'
+// own field list (common::SetOptionField, as estimator options are), then IsValid.
+template <typename Options>
+Options ParseDetectorOptions(const YAML::Node& node, const std::string& file, const std::string& ctx) {
+  Options options;
+  if (!node.IsMap()) return options;
+  const std::vector<common::OptionField> fields = options.Fields();
+  std::vector<std::string> names;
+  for (const common::OptionField& f : fields) names.push_back(f.name);
+  for (const auto& kv : node) {
+    const std::string key = kv.first.Scalar();
+    if (key == "name") continue;
+    if (std::find(names.begin(), names.end(), key) == names.end()) {
+      throw ParseError(Where(file, kv.first) + ": " + ctx + ": " + UnknownName("option", key, names));
+    }
+    if (!kv.second.IsScalar()) {
+      throw ParseError(Where(file, kv.second) + ": " + ctx + "." + key + ": expected a single value");
+    }
+    std::string e;
+    if (!common::SetOptionField(fields, key, kv.second.Scalar(), &e)) {
+      throw ParseError(Where(file, kv.second) + ": " + ctx + "." + e);
+    }
+  }
+  std::string e;
+  if (!options.IsValid(&e)) throw ParseError(Where(file, node) + ": " + ctx + ": invalid options: " + e);
+  return options;
+}
+
+// detectors: [kinect_skeleton, {name: openpose_body25, min_person_size_px: 40}]
+DetectorsSpec ParseDetectors(const YAML::Node& list, const std::string& file, const std::string& ctx,
+                             const CameraSpec& camera) {
+  if (!list.IsSequence()) {
+    throw ParseError(Where(file, list) + ": " + ctx + ": expected a list of detectors (" +
+                     JoinNames(DetectorNames()) + "), each a name or {name: NAME, option: value}");
+  }
+  DetectorsSpec d;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node item = list[i];
+    const std::string key = ctx + "[" + std::to_string(i) + "]";
+    // Not assigned after construction: assigning a YAML::Node overwrites the node it refers to.
+    const YAML::Node name_node = item.IsMap() ? item["name"] : item;
+    if (!name_node) throw ParseError(Where(file, item) + ": " + key + ": missing key 'name' (the detector)");
+    if (!name_node.IsScalar()) {
+      throw ParseError(Where(file, item) + ": " + key + ": expected a detector name or {name: NAME, option: value}");
+    }
+    const std::string name = name_node.Scalar();
+    const std::string where = Where(file, name_node) + ": " + key;
+    if (name == common::kKinectSkeletonName) {
+      if (d.kinect_skeleton) throw ParseError(where + ": " + name + " is listed twice");
+      // NiTE tracks people in the depth image.
+      if (!camera.sensor.depth) {
+        throw ParseError(where + ": kinect_skeleton needs a depth camera (a pinhole camera with sensor.depth: true)");
+      }
+      d.kinect_skeleton = ParseDetectorOptions<KinectSkeletonOptions>(item, file, key);
+    } else if (name == common::kOpenPoseBody25Name) {
+      if (d.openpose_body25) throw ParseError(where + ": " + name + " is listed twice");
+      d.openpose_body25 = ParseDetectorOptions<OpenPoseBody25Options>(item, file, key);
+    } else {
+      throw ParseError(where + ": " + UnknownName("detector", name, DetectorNames()));
+    }
+  }
+  return d;
+}
+
 CameraSpec ParseCamera(const YAML::Node& node, const std::string& file, const std::string& ctx) {
   CheckedMap m(node, file, ctx);
   CameraSpec c;
@@ -210,6 +291,7 @@ CameraSpec ParseCamera(const YAML::Node& node, const std::string& file, const st
   if (!c.sensor.depth) c.sensor.depth_noise = false;
   // Empty-scene frames before the sequence (paper 004's background image, paper 002's model).
   c.background_frames = m.Integer("background_frames", 0, 0, kMaxBackgroundFrames);
+  if (YAML::Node d = m.Node("detectors")) c.detectors = ParseDetectors(d, file, ctx + ".detectors", c);
   m.Finish();
   return c;
 }
@@ -355,6 +437,17 @@ void ParseRoot(const YAML::Node& root, const std::string& path, Scenario* s) {
 }
 
 }  // namespace
+
+std::vector<std::string> DetectorNames() {
+  return {common::kKinectSkeletonName, common::kOpenPoseBody25Name};
+}
+
+std::vector<std::string> DetectorsSpec::Names() const {
+  std::vector<std::string> names;
+  if (kinect_skeleton) names.push_back(common::kKinectSkeletonName);
+  if (openpose_body25) names.push_back(common::kOpenPoseBody25Name);
+  return names;
+}
 
 std::vector<std::string> DataSearchPath(const std::string& scenario_path) {
   std::vector<std::string> dirs;

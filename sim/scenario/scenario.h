@@ -17,6 +17,8 @@
 
 #include "algorithms/common/anthropometry.h"
 #include "algorithms/common/camera.h"
+#include "sim/sensors/kinect_skeleton.h"
+#include "sim/sensors/openpose_body25.h"
 
 namespace posebench::sim {
 
@@ -97,6 +99,21 @@ struct SensorSpec {
   double exposure_gain = 1.0;   ///< multiplies linear intensity
 };
 
+/// The person detectors a camera declares (`detectors: [kinect_skeleton, openpose_body25]`,
+/// options by name): sensors of the world whose output reaches estimators as observation
+/// channels (common::Detections). nullopt = the camera has no such detector.
+struct DetectorsSpec {
+  std::optional<KinectSkeletonOptions> kinect_skeleton;    ///< sim/sensors/kinect_skeleton.h
+  std::optional<OpenPoseBody25Options> openpose_body25;    ///< sim/sensors/openpose_body25.h
+
+  bool Any() const { return kinect_skeleton || openpose_body25; }
+  /// The declared detectors' names (common::kKinectSkeletonName, ...), in that fixed order.
+  std::vector<std::string> Names() const;
+};
+
+/// Every detector a scenario may declare, in the order Names() lists them.
+std::vector<std::string> DetectorNames();
+
 struct CameraSpec {
   std::string name = "camera";
   common::CameraModel model = common::PinholeCamera::KinectV1();
@@ -120,6 +137,8 @@ struct CameraSpec {
   /// t = 0) through the same sensor noise, recorded before the sequence starts and handed to
   /// estimators at Reset (common::Background). 0 = none; at most kMaxBackgroundFrames.
   int background_frames = 0;
+  /// Simulated person detectors on this camera (kinect_skeleton needs depth).
+  DetectorsSpec detectors;
   int line = 0;
 };
 
