@@ -17,6 +17,9 @@
 #include "sim/scenario/rig.h"
 #include "sim/scene/props.h"
 #include "sim/sensors/depth_noise.h"
+#include "sim/sensors/detector_input.h"
+#include "sim/sensors/kinect_skeleton.h"
+#include "sim/sensors/openpose_body25.h"
 #include "sim/sensors/rgb_noise.h"
 #include "sim/skinning.h"
 
@@ -61,8 +64,40 @@ struct World::Impl {
     RgbNoiseOptions rgb_noise;
     std::uint64_t depth_stream = 0;
     std::uint64_t rgb_stream = 0;
+    // The declared detectors (CameraSpec::detectors). RenderExact alone runs them: ApplySensors
+    // may run on another thread at the same time, and the Kinect model memoises.
+    std::optional<KinectSkeletonModel> kinect_skeleton;
+    std::optional<OpenPoseBody25Model> openpose_body25;
+    DetectorFrame detector_frame;  ///< reused every frame (its clutter is set once)
   };
   std::vector<Camera> cameras;
+  /// The scenario's props as person detectors may mistake them (OpenPose's false people): the
+  /// world AABB of each prop's static parts (a cupboard's door, which moves, is left out; the
+  /// room is not a prop).
+  std::vector<ClutterBox> clutter;
+
+  /// The people as camera `camera`'s detectors see them at any frame: motion, placement and
+  /// forward kinematics at the frame's time, in the camera frame of the camera's pose at that
+  /// frame (CameraPoseAt). Renders nothing.
+  class CameraBodies final : public BodyHistory {
+   public:
+    CameraBodies(const Impl& world, std::size_t camera) : world_(world), camera_(camera) {}
+    int NumPeople() const override { return static_cast<int>(world_.people.size()); }
+    BodySample Sample(int person_index, int frame) const override {
+      const Person& p = world_.people[static_cast<std::size_t>(person_index)];
+      const double t = world_.scenario.TimeS(frame);
+      const common::BodyPose pose = ApplyPlacement(p.placement, p.motion->Sample(t));
+      return MakeBodySample(common::ForwardKinematics(p.avatar.skeleton, pose),
+                            CameraPoseAt(world_.scenario.cameras[camera_], t));
+    }
+
+   private:
+    const Impl& world_;
+    std::size_t camera_;
+  };
+  /// Camera ci's detectors on the exact render of frame `index` (cf->exact), into
+  /// cf->detections.
+  void Detect(std::size_t ci, int index, CameraFrame* cf);
   std::vector<DrawItem> items;  // reused every frame
   std::vector<common::SkeletonState> states;
   /// Per camera, the exact render of the empty scene (RenderBackground), made on first use.
@@ -294,6 +329,38 @@ void World::Impl::ApplyCameraSensors(std::size_t ci, std::uint64_t frame_seed, C
   }
 }
 
+void World::Impl::Detect(std::size_t ci, int index, CameraFrame* cf) {
+  Camera& sensor = cameras[ci];
+  if (!sensor.kinect_skeleton && !sensor.openpose_body25) {
+    cf->detections = common::Detections{};
+    return;
+  }
+  const CameraBodies bodies(*this, ci);
+  DetectorFrame& f = sensor.detector_frame;
+  f.frame_index = index;
+  f.fps = scenario.fps;
+  f.seed = scenario.seed;
+  f.camera_index = static_cast<int>(ci);
+  f.model = cf->model;
+  f.T_world_camera = cf->T_world_camera;
+  f.depth_m = cf->exact.depth_m;      // shared headers: the detectors only read them
+  f.person_id = cf->exact.person_id;
+  f.bodies = &bodies;
+  if (sensor.kinect_skeleton) {
+    cf->detections.kinect_skeleton = sensor.kinect_skeleton->Detect(f);
+  } else {
+    cf->detections.kinect_skeleton.reset();
+  }
+  if (sensor.openpose_body25) {
+    cf->detections.openpose_body25 = sensor.openpose_body25->Detect(f);
+  } else {
+    cf->detections.openpose_body25.reset();
+  }
+  f.bodies = nullptr;
+  f.depth_m.release();
+  f.person_id.release();
+}
+
 World::World(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 World::~World() = default;
 
@@ -307,6 +374,12 @@ std::unique_ptr<World> World::Create(const Scenario& scenario, const WorldOption
     std::string e;
     if (!common::IsValid(c.model, &e)) {
       *error = impl->Where(c.line) + ": camera '" + c.name + "': " + e;
+      return nullptr;
+    }
+    // The scenario parser checks them too; a Scenario built in code may not have been parsed.
+    if ((c.detectors.kinect_skeleton && !c.detectors.kinect_skeleton->IsValid(&e)) ||
+        (c.detectors.openpose_body25 && !c.detectors.openpose_body25->IsValid(&e))) {
+      *error = impl->Where(c.line) + ": camera '" + c.name + "': detectors: invalid options: " + e;
       return nullptr;
     }
   }
@@ -402,6 +475,20 @@ std::unique_ptr<World> World::Create(const Scenario& scenario, const WorldOption
       return nullptr;
     }
     const Eigen::Isometry3f T_world_prop = FloorTransform(spec.position_m, spec.yaw_deg);
+    ClutterBox box;
+    box.prop_index = static_cast<int>(i);
+    bool any_vertex = false;
+    for (std::size_t k = 0; k < meshes.parts.size(); ++k) {
+      if (meshes.door_part && static_cast<int>(k) == *meshes.door_part) continue;  // it moves
+      const Eigen::Isometry3f T = T_world_prop * meshes.parts[k].T_prop_part;
+      for (const Eigen::Vector3f& v : meshes.parts[k].mesh.positions) {
+        const Eigen::Vector3d p = (T * v).cast<double>();
+        box.min_world_m = any_vertex ? box.min_world_m.cwiseMin(p) : p;
+        box.max_world_m = any_vertex ? box.max_world_m.cwiseMax(p) : p;
+        any_vertex = true;
+      }
+    }
+    if (any_vertex) impl->clutter.push_back(box);
     for (std::size_t k = 0; k < meshes.parts.size(); ++k) {
       Impl::Prop p;
       p.mesh = r.Upload(meshes.parts[k].mesh);
@@ -428,7 +515,11 @@ std::unique_ptr<World> World::Create(const Scenario& scenario, const WorldOption
     // One stream per camera and purpose, re-seeded per frame: frame i's noise does not depend
     // on which frames were rendered before it.
     Impl::Camera cam{DepthNoiseModel(dn), rn, common::HashName("depth_noise/" + c.name),
-                     common::HashName("rgb_noise/" + c.name)};
+                     common::HashName("rgb_noise/" + c.name), std::nullopt, std::nullopt, DetectorFrame{}};
+    // Create checked the options above (IsValid); the models assert it.
+    if (c.detectors.kinect_skeleton) cam.kinect_skeleton.emplace(*c.detectors.kinect_skeleton);
+    if (c.detectors.openpose_body25) cam.openpose_body25.emplace(*c.detectors.openpose_body25);
+    cam.detector_frame.clutter = impl->clutter;
     impl->cameras.push_back(std::move(cam));
   }
   return std::unique_ptr<World>(new World(std::move(impl)));
@@ -502,6 +593,7 @@ void World::RenderExact(int index, WorldFrame* out) {
     cf.T_world_camera = CameraPoseAt(spec, t);
     cf.tilt_rad = TiltAt(spec, t);
     w.renderer->Render(w.items, light, spec.model, cf.T_world_camera, &cf.exact);
+    w.Detect(ci, index, &cf);
   }
   for (std::size_t i = 0; i < w.people.size(); ++i) {
     PersonTruth& truth = out->people[i];
@@ -605,6 +697,7 @@ void ObservationOf(const WorldFrame& frame, common::Observation* out) {
     o.T_world_camera = c.T_world_camera;
     o.bgr = c.bgr;
     o.depth_m = c.depth_m;
+    o.detections = c.detections;
   }
 }
 

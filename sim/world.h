@@ -35,6 +35,10 @@ struct CameraFrame {
   RenderedFrame exact;           ///< noise-free colour, depth and labels
   cv::Mat bgr;                   ///< observation: colour with sensor noise (CV_8UC3)
   cv::Mat depth_m;               ///< observation: depth with sensor noise (CV_32F), or empty
+  /// observation: what the camera's declared detectors (CameraSpec::detectors) said about this
+  /// frame, made by RenderExact from the exact render and the people's motion; each channel
+  /// nullopt when the camera has no such detector.
+  common::Detections detections;
 };
 
 struct WorldFrame {
@@ -45,7 +49,7 @@ struct WorldFrame {
 };
 
 /// What an estimator may see of a frame: each camera's noisy colour and depth with its
-/// calibration and the timestamp; no exact render, labels or people. The images share the
+/// calibration, its detectors' output and the timestamp; no exact render, labels or people. The images share the
 /// frame's buffers (valid while the frame is); `out` is reused across frames.
 void ObservationOf(const WorldFrame& frame, common::Observation* out);
 
@@ -74,14 +78,16 @@ class World {
   /// Renders frame `index` (0-based) into out, reusing its buffers: RenderExact, then
   /// ApplySensors.
   void RenderFrame(int index, WorldFrame* out);
-  /// Frame `index` without its sensor images: time, truth, camera poses and every camera's
-  /// exact images (CameraFrame::exact); bgr and depth_m are left as they were.
+  /// Frame `index` without its sensor images: time, truth, camera poses, every camera's exact
+  /// images (CameraFrame::exact) and its detectors' output (CameraFrame::detections, from the
+  /// exact depth and person ids: sim/sensors/detector_input.h); bgr and depth_m are left as
+  /// they were. A frame's detections do not depend on which frames were rendered before.
   void RenderExact(int index, WorldFrame* out);
   /// The sensor images of a frame RenderExact made: bgr and depth_m from the exact images
   /// through each camera's noise model, seeded by (scenario seed, frame->index, camera), so the
-  /// result does not depend on which frames came before. Uses only the sensor models, which
-  /// RenderExact never touches: one thread may run this on frame i while another renders
-  /// frame i + 1 (never two ApplySensors at once).
+  /// result does not depend on which frames came before. Uses only the image noise models,
+  /// which RenderExact never touches (the detectors run in RenderExact): one thread may run
+  /// this on frame i while another renders frame i + 1 (never two ApplySensors at once).
   void ApplySensors(WorldFrame* frame);
 
   /// How many empty-scene frames camera `camera` (scenario order) asks for (its

@@ -7,6 +7,20 @@
 
 namespace posebench::sim {
 
+BodySample MakeBodySample(const common::SkeletonState& state, const Eigen::Isometry3d& T_world_camera) {
+  const Eigen::Isometry3d T_camera_world = T_world_camera.inverse();
+  BodySample s;
+  for (int j = 0; j < common::kNumJoints; ++j) {
+    s.joints_camera_m[j] = T_camera_world * state.T_world_joint[j].translation();
+  }
+  for (int e = 0; e < common::kNumEndSites; ++e) s.end_sites_camera_m[e] = T_camera_world * state.end_site_world_m[e];
+  s.R_camera_head = T_camera_world.linear() * state.T_world_joint[common::Index(common::Joint::kSkullbase)].linear();
+  s.R_camera_torso = T_camera_world.linear() * state.T_world_joint[common::Index(common::Joint::kVc7)].linear();
+  s.torso_yaw_rad = YawRelativeToCamera(common::TorsoYawWorld(state), state.Position(common::Joint::kHumanoidRoot),
+                                        T_world_camera.translation());
+  return s;
+}
+
 PointView ViewPoint(const DetectorFrame& frame, int person_index, const Eigen::Vector3d& p_camera) {
   PointView view;
   const auto uv = common::Project(frame.model, p_camera);

@@ -38,6 +38,13 @@ struct BodySample {
   double torso_yaw_rad = 0.0;
 };
 
+/// The body `state` (world frame, common::ForwardKinematics) as seen from a camera at
+/// T_world_camera: joints and end sites mapped into the camera frame, R_camera_head and
+/// R_camera_torso from the skullbase and vc7 joint frames, and the torso yaw relative to the
+/// camera as the ground truth computes it (sim/ground_truth.h: vc7's heading, seen from
+/// humanoid_root). What a BodyHistory gives for one person and frame.
+BodySample MakeBodySample(const common::SkeletonState& state, const Eigen::Isometry3d& T_world_camera);
+
 /// The bodies of the scenario's people at any frame up to the current one, as the world
 /// evaluates them (motion and camera pose; no rendering). Implemented by the world.
 class BodyHistory {

@@ -46,17 +46,7 @@ class SyntheticBodies final : public BodyHistory {
 
   BodySample Sample(int person, int frame) const override {
     ++samples;
-    const common::SkeletonState state = common::ForwardKinematics(model_, people_[person](frame));
-    const Eigen::Isometry3d T_camera_world = T_world_camera_.inverse();
-    BodySample s;
-    for (int j = 0; j < common::kNumJoints; ++j) s.joints_camera_m[j] = T_camera_world * state.T_world_joint[j].translation();
-    for (int e = 0; e < common::kNumEndSites; ++e) s.end_sites_camera_m[e] = T_camera_world * state.end_site_world_m[e];
-    s.R_camera_head = T_camera_world.linear() * state.T_world_joint[common::Index(common::Joint::kSkullbase)].linear();
-    s.R_camera_torso = T_camera_world.linear() * state.T_world_joint[common::Index(common::Joint::kVc7)].linear();
-    s.torso_yaw_rad = YawRelativeToCamera(common::TorsoYawWorld(state),
-                                          state.Position(common::Joint::kHumanoidRoot),
-                                          T_world_camera_.translation());
-    return s;
+    return MakeBodySample(common::ForwardKinematics(model_, people_[person](frame)), T_world_camera_);
   }
 
   /// How many samples were asked for (the memo's cost).
