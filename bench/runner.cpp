@@ -174,9 +174,7 @@ bool RunSequence(FrameSource& source, const std::vector<EstimatorSpec>& specs,
         in_view += seen;
       }
       result.people_in_view.push_back(in_view);
-      for (const common::CameraObservation& c : observation.cameras) {
-        sim::HashCameraObservation(c.bgr, c.depth_m, &sha);
-      }
+      sim::HashFrameObservation(observation, &sha);  // images, then detections
       for (std::size_t k = 0; k < estimators.size(); ++k) {
         EstimatorRunResult& r = result.estimators[k];
         if (done == 0) {

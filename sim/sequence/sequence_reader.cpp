@@ -1,5 +1,6 @@
 #include "sim/sequence/sequence_reader.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdio>
@@ -8,8 +9,10 @@
 #include <opencv2/core/persistence.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
+#include <tuple>
 
 #include "algorithms/common/rotation.h"
+#include "sim/sequence/detections_json.h"
 #include "sim/sequence/ground_truth_json.h"
 #include "sim/sequence/json_fields.h"
 #include "sim/sequence/sequence_writer.h"
@@ -184,6 +187,82 @@ bool CheckFile(const std::string& path, std::uintmax_t expected_size, std::strin
   return true;
 }
 
+/// <camera>/kinect_skeleton.jsonl: one line per frame, in order, `frames` lines.
+bool ReadKinectSkeletonFile(const std::string& path, int frames, std::vector<common::Detections>* out,
+                            std::string* error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    *error = path + ": cannot open";
+    return false;
+  }
+  std::string text, message;
+  int line = 0;
+  std::vector<common::SkeletonDetection> users;
+  while (std::getline(in, text)) {
+    ++line;
+    json j;
+    int frame = -1;
+    if (!ParseLine(text, &j, &message) || !KinectSkeletonFromJson(j, &frame, &users, &message)) {
+      *error = AtLine(path, line) + message;
+      return false;
+    }
+    if (frame != line - 1) {
+      *error = AtLine(path, line) + "frame: expected " + std::to_string(line - 1) +
+               " (one line per frame, in order), got " + std::to_string(frame);
+      return false;
+    }
+    if (line <= frames) (*out)[static_cast<std::size_t>(line - 1)].kinect_skeleton = users;
+  }
+  if (line != frames) {
+    *error = path + ": " + std::to_string(line) + " line(s), but manifest.json says " + std::to_string(frames) +
+             " frame(s)";
+    return false;
+  }
+  return true;
+}
+
+/// <camera>/openpose_body25/: every *_keypoints.json, ordered by the frame number in its name
+/// (consecutive, one file per frame), each in OpenPose's --write_json format.
+bool ReadOpenPoseFolder(const std::string& folder, int frames, std::vector<common::Detections>* out,
+                        std::string* error) {
+  std::vector<std::pair<long long, std::string>> files;
+  std::error_code ec;
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (const auto number = OpenPoseFrameNumber(name); number && it->is_regular_file(ec)) {
+      files.emplace_back(*number, it->path().string());
+    }
+  }
+  if (ec) {
+    *error = folder + ": cannot list: " + ec.message();
+    return false;
+  }
+  std::sort(files.begin(), files.end());
+  if (static_cast<int>(files.size()) != frames) {
+    *error = folder + ": " + std::to_string(files.size()) + " *_keypoints.json file(s), but manifest.json says " +
+             std::to_string(frames) + " frame(s) (one file per frame)";
+    return false;
+  }
+  std::string text, message;
+  std::vector<common::KeypointDetection> people;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const auto& [number, path] = files[i];
+    if (i > 0 && number != files[i - 1].first + 1) {
+      *error = path + ": frame number " + std::to_string(number) + " after " + std::to_string(files[i - 1].first) +
+               " (" + files[i - 1].second + "): expected consecutive frame numbers, one file per frame";
+      return false;
+    }
+    json j;
+    if (!ReadTextFile(path, &text, error)) return false;
+    if (!ParseJsonText(text, &j, &message) || !OpenPoseFromJson(j, &people, &message)) {
+      *error = path + ": " + message;
+      return false;
+    }
+    (*out)[i].openpose_body25 = people;
+  }
+  return true;
+}
+
 bool ValidFolderName(const std::string& name) {
   return !name.empty() && name != "." && name != ".." && name.find('/') == std::string::npos &&
          name.find('\\') == std::string::npos;
@@ -324,6 +403,29 @@ std::unique_ptr<SequenceReader> SequenceReader::Open(const std::string& dir, std
                                        std::to_string(c.background_frames));
       }
     }
+    if (cams[ci].contains("detectors")) {
+      const std::string dkey = JsonKey(key, "detectors");
+      const json& list = cams[ci]["detectors"];
+      if (!list.is_array()) {
+        JsonFail(dkey, "an array of detector names", list, &message);
+        return fail(manifest_path, message);
+      }
+      const std::vector<std::string> known = DetectorNames();
+      for (std::size_t k = 0; k < list.size(); ++k) {
+        std::string name;
+        if (!JsonString(list[k], JsonIndexKey(dkey, k), &name, &message)) return fail(manifest_path, message);
+        if (std::find(known.begin(), known.end(), name) == known.end()) {
+          std::string valid;
+          for (const auto& n : known) valid += (valid.empty() ? "" : ", ") + n;
+          return fail(manifest_path, JsonIndexKey(dkey, k) + ": unknown detector \"" + name +
+                                         "\" (expected one of: " + valid + ")");
+        }
+        if (std::find(c.detectors.begin(), c.detectors.end(), name) != c.detectors.end()) {
+          return fail(manifest_path, JsonIndexKey(dkey, k) + ": \"" + name + "\" appears twice");
+        }
+        c.detectors.push_back(name);
+      }
+    }
     r->cameras_.push_back(std::move(c));
   }
   const std::vector<std::string> names = r->CameraNames();
@@ -394,6 +496,31 @@ std::unique_ptr<SequenceReader> SequenceReader::Open(const std::string& dir, std
                                   " line(s), but manifest.json says " + std::to_string(frames) +
                                   " frame(s)");
     }
+  }
+
+  // The detector channels: those the manifest lists must be there; files of a channel it does
+  // not list are read too (a real detector's output put into the folder).
+  r->detections_.assign(r->cameras_.size(), std::vector<common::Detections>(static_cast<std::size_t>(frames)));
+  for (std::size_t ci = 0; ci < r->cameras_.size(); ++ci) {
+    SequenceCamera& c = r->cameras_[ci];
+    const auto listed = [&](const char* name) {
+      return std::find(c.detectors.begin(), c.detectors.end(), name) != c.detectors.end();
+    };
+    const std::string kinect = (fs::path(dir) / c.name / KinectSkeletonFileName()).string();
+    const std::string openpose = (fs::path(dir) / c.name / OpenPoseFolderName()).string();
+    const bool has_kinect = fs::exists(kinect, ec), has_openpose = fs::is_directory(openpose, ec);
+    for (const auto& [name, path, present] : {std::tuple{common::kKinectSkeletonName, kinect, has_kinect},
+                                              std::tuple{common::kOpenPoseBody25Name, openpose, has_openpose}}) {
+      if (listed(name) && !present) {
+        return fail(path, std::string("missing (manifest.json lists ") + name + " for camera \"" + c.name + "\")");
+      }
+    }
+    if (has_kinect && !ReadKinectSkeletonFile(kinect, frames, &r->detections_[ci], error)) return nullptr;
+    if (has_openpose && !ReadOpenPoseFolder(openpose, frames, &r->detections_[ci], error)) return nullptr;
+    // In the fixed order of DetectorNames, whatever order the manifest used.
+    c.detectors.clear();
+    if (has_kinect) c.detectors.push_back(common::kKinectSkeletonName);
+    if (has_openpose) c.detectors.push_back(common::kOpenPoseBody25Name);
   }
 
   // ground_truth.jsonl: present exactly when the manifest says so. Every line is parsed now,
@@ -538,6 +665,7 @@ bool SequenceReader::ReadFrame(int index, bool truth, WorldFrame* out, std::stri
     } else {
       c.depth_m.release();
     }
+    c.detections = detections_[ci][static_cast<std::size_t>(index)];
     c.exact.bgr.release();
     if (with_truth) {
       if (sc.depth) {

@@ -5,8 +5,14 @@
 // what the renderer gave. With ground truth (render without --no-ground-truth) the people,
 // exact depth and label images are read too; ground_truth.jsonl is rounded to 1e-6.
 //
-// Open checks the whole folder up front (manifest, calibrations, every line of cameras.jsonl
-// and ground_truth.jsonl, and that every frame's files exist with the right sizes), so that a
+// Detector channels (sim/sequence/detections_json.h): <camera>/kinect_skeleton.jsonl and every
+// *_keypoints.json of <camera>/openpose_body25/ (taken in the order of the frame number before
+// "_keypoints.json", as OpenPose numbers its output), read when the manifest lists them or when
+// they are there, so that a real detector's output can replace or join the simulated one.
+//
+// Open checks the whole folder up front (manifest, calibrations, every line of cameras.jsonl,
+// ground_truth.jsonl and kinect_skeleton.jsonl, every keypoints file, and that every frame's
+// files exist with the right sizes), so that a
 // truncated copy fails at once with a message naming the file, the line and what was expected,
 // not half-way through a run. Read can still fail on a file that does not decode.
 //
@@ -34,6 +40,10 @@ struct SequenceCamera {
   /// Empty-scene frames in <camera>/background/ (manifest cameras[i].background_frames; 0
   /// when the manifest has none, as in sequences written before they existed).
   int background_frames = 0;
+  /// The detector channels read for this camera (common::kKinectSkeletonName, ...): those the
+  /// manifest's cameras[i].detectors lists (their files must exist) and any whose files are
+  /// there although the manifest does not list them (a real detector's output put in).
+  std::vector<std::string> detectors;
 };
 
 class SequenceReader {
@@ -61,8 +71,9 @@ class SequenceReader {
 
   /// Reads frame `index` (0-based) into out, reusing its buffers. Fills out->index, time_s
   /// and, per camera, name, model, T_world_camera, tilt_rad, bgr (CV_8UC3) and depth_m
-  /// (CV_32F metres; empty for a camera without depth). With ground truth also out->people
-  /// and exact.depth_m (depth cameras), exact.part_id and exact.person_id; exact.bgr stays
+  /// (CV_32F metres; empty for a camera without depth) and detections (the channels
+  /// SequenceCamera::detectors names, nullopt for the others). With ground truth also
+  /// out->people and exact.depth_m (depth cameras), exact.part_id and exact.person_id; exact.bgr stays
   /// empty (the noise-free colour is not stored). Without ground truth out->people is empty
   /// and so is exact.
   bool Read(int index, WorldFrame* out, std::string* error);
@@ -99,6 +110,8 @@ class SequenceReader {
   bool has_ground_truth_ = false;
   std::string renderer_description_, sequence_hash_, observation_hash_;
   std::vector<FramePoses> frames_;
+  /// detections_[camera][frame], read and checked by Open.
+  std::vector<std::vector<common::Detections>> detections_;
   std::string gt_path_;
   std::ifstream gt_;
   std::vector<std::streamoff> gt_line_offsets_;  ///< byte offset of each frame's line

@@ -4,7 +4,9 @@
 
 #include <unistd.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <algorithm>
 #include <filesystem>
@@ -14,6 +16,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "algorithms/common/rotation.h"
+#include "sim/sequence/detections_json.h"
 #include "sim/sequence/ground_truth_json.h"
 #include "sim/sequence/png_writer.h"
 
@@ -94,8 +97,55 @@ void HashCameraObservation(const cv::Mat& bgr, const cv::Mat& depth_m, Sha256* s
   HashMat(depth_m, sha);
 }
 
-void HashFrameObservation(const WorldFrame& frame, Sha256* sha) {
-  for (const CameraFrame& c : frame.cameras) HashCameraObservation(c.bgr, c.depth_m, sha);
+namespace {
+
+void HashU64(std::uint64_t v, Sha256* sha) {
+  unsigned char bytes[8];
+  for (int i = 0; i < 8; ++i) bytes[i] = static_cast<unsigned char>(v >> (8 * i));  // little-endian
+  sha->Update(bytes, sizeof(bytes));
+}
+
+void HashDouble(double v, Sha256* sha) { HashU64(std::bit_cast<std::uint64_t>(v), sha); }
+
+// One frame's cameras (CameraFrame or CameraObservation: both have bgr, depth_m, detections):
+// every camera's images, then every camera's detections.
+template <typename Cameras>
+void HashCameras(const Cameras& cameras, Sha256* sha) {
+  for (const auto& c : cameras) HashCameraObservation(c.bgr, c.depth_m, sha);
+  for (const auto& c : cameras) HashDetections(c.detections, sha);
+}
+
+}  // namespace
+
+void HashDetections(const common::Detections& detections, Sha256* sha) {
+  if (detections.kinect_skeleton) {
+    sha->Update(common::kKinectSkeletonName);
+    HashU64(detections.kinect_skeleton->size(), sha);
+    for (const common::SkeletonDetection& u : *detections.kinect_skeleton) {
+      HashU64(static_cast<std::uint64_t>(static_cast<std::int64_t>(u.user_id)), sha);
+      for (int j = 0; j < common::kNumNiteJoints; ++j) {
+        for (int a = 0; a < 3; ++a) HashDouble(u.joints_camera_m[j][a], sha);
+        HashDouble(u.confidence[j], sha);
+      }
+    }
+  }
+  if (detections.openpose_body25) {
+    sha->Update(common::kOpenPoseBody25Name);
+    HashU64(detections.openpose_body25->size(), sha);
+    for (const common::KeypointDetection& p : *detections.openpose_body25) {
+      for (int k = 0; k < common::kNumBody25; ++k) {
+        HashDouble(p.keypoints_px[k].x(), sha);
+        HashDouble(p.keypoints_px[k].y(), sha);
+        HashDouble(p.confidence[k], sha);
+      }
+    }
+  }
+}
+
+void HashFrameObservation(const WorldFrame& frame, Sha256* sha) { HashCameras(frame.cameras, sha); }
+
+void HashFrameObservation(const common::Observation& observation, Sha256* sha) {
+  HashCameras(observation.cameras, sha);
 }
 
 void HashBackground(const common::Background& background, Sha256* sha) {
@@ -151,6 +201,7 @@ SequenceWriter::~SequenceWriter() {
   movie_.release();
   gt_.reset();
   cameras_.reset();
+  kinect_.clear();
 }
 
 std::uint64_t EstimatedSequenceBytes(const Scenario& scenario, const SequenceWriterOptions& options) {
@@ -168,6 +219,7 @@ std::uint64_t EstimatedSequenceBytes(const Scenario& scenario, const SequenceWri
     const double pixels = std::visit([](const auto& m) { return static_cast<double>(m.width_px) * m.height_px; }, c.model);
     background += c.background_frames * (pixels * 3 * 0.7 + (c.sensor.depth ? pixels * (2 * 0.5 + 4) : 0.0));
   }
+  for (const auto& c : scenario.cameras) per_frame += 4096.0 * c.detectors.Names().size();  // a few people
   if (options.movie) per_frame += options.movie_size.area() * 3 * 0.1;  // MJPEG
   return static_cast<std::uint64_t>(per_frame * std::max(scenario.frames, 0) + background) + (1u << 20);
 }
@@ -207,6 +259,11 @@ std::unique_ptr<SequenceWriter> SequenceWriter::Open(const std::string& dir,
       if (depth && !c.sensor.depth) continue;
       fs::create_directories(fs::path(w->tmp_dir_) / c.name / sub, ec);
     }
+    if (c.detectors.openpose_body25) fs::create_directories(fs::path(w->tmp_dir_) / c.name / OpenPoseFolderName(), ec);
+    w->kinect_paths_.push_back((fs::path(w->tmp_dir_) / c.name / KinectSkeletonFileName()).string());
+    w->kinect_.push_back(c.detectors.kinect_skeleton
+                             ? std::make_unique<std::ofstream>(w->kinect_paths_.back(), std::ios::binary)
+                             : nullptr);
   }
   w->cameras_path_ = (fs::path(w->tmp_dir_) / "cameras.jsonl").string();
   w->cameras_ = std::make_unique<std::ofstream>(w->cameras_path_, std::ios::binary);
@@ -310,6 +367,11 @@ bool SequenceWriter::WriteBackground(const common::Background& background, std::
 
 bool SequenceWriter::Write(const WorldFrame& frame, std::string* error) {
   const fs::path root(tmp_dir_);
+  if (frame.cameras.size() != scenario_.cameras.size()) {
+    *error = "SequenceWriter: frame " + std::to_string(frame.index) + " has " + std::to_string(frame.cameras.size()) +
+             " camera(s); the scenario has " + std::to_string(scenario_.cameras.size());
+    return false;
+  }
   for (const CameraFrame& c : frame.cameras) {
     const fs::path cam = root / c.name;
     // The sequence hash of an export is its observation hash: colour then depth, per camera.
@@ -334,6 +396,35 @@ bool SequenceWriter::Write(const WorldFrame& frame, std::string* error) {
       if (!WritePng(cam / "person_id" / FrameName(frame.index, "png"), c.exact.person_id, options_.png_compression, error)) return false;
     }
     if (frames_written_ == 0 && !WriteCalibration(cam / "calibration.yaml", c, error)) return false;
+  }
+  // The detectors, after every camera's images in both hashes (HashFrameObservation).
+  for (std::size_t ci = 0; ci < frame.cameras.size(); ++ci) {
+    const CameraFrame& c = frame.cameras[ci];
+    const DetectorsSpec& declared = scenario_.cameras[ci].detectors;
+    if (declared.kinect_skeleton.has_value() != c.detections.kinect_skeleton.has_value() ||
+        declared.openpose_body25.has_value() != c.detections.openpose_body25.has_value()) {
+      *error = "SequenceWriter: camera '" + c.name + "': frame " + std::to_string(frame.index) +
+               " has other detector channels than the scenario declares";
+      return false;
+    }
+    HashDetections(c.detections, &observation_sha_);
+    HashDetections(c.detections, &sha_);
+    if (c.detections.kinect_skeleton) {
+      *kinect_[ci] << KinectSkeletonLine(frame.index, *c.detections.kinect_skeleton) << "\n";
+      if (!*kinect_[ci]) {
+        *error = kinect_paths_[ci] + ": write failed";
+        return false;
+      }
+    }
+    if (c.detections.openpose_body25) {
+      const fs::path path = root / c.name / OpenPoseFolderName() / OpenPoseFileName(frame.index);
+      std::ofstream out(path, std::ios::binary);
+      out << OpenPoseKeypointsText(*c.detections.openpose_body25) << "\n";
+      if (!out) {
+        *error = path.string() + ": write failed";
+        return false;
+      }
+    }
   }
   *cameras_ << CameraPosesLine(frame) << "\n";
   if (!*cameras_) {
@@ -397,6 +488,9 @@ bool SequenceWriter::Finish(std::string* error) {
     return ok;
   };
   if (!close(&gt_, gt_path_) || !close(&cameras_, cameras_path_)) return false;
+  for (std::size_t ci = 0; ci < kinect_.size(); ++ci) {
+    if (!close(&kinect_[ci], kinect_paths_[ci])) return false;
+  }
   hash_ = sha_.HexDigest();
   observation_hash_ = observation_sha_.HexDigest();
   const fs::path root(tmp_dir_);
@@ -419,7 +513,8 @@ bool SequenceWriter::Finish(std::string* error) {
                                   {"depth", c.sensor.depth},
                                   {"depth_noise", c.sensor.depth_noise},
                                   {"rgb_noise", c.sensor.rgb_noise},
-                                  {"background_frames", background_frames_[ci]}});
+                                  {"background_frames", background_frames_[ci]},
+                                  {"detectors", c.detectors.Names()}});
   }
   nlohmann::json manifest = {
       {"schema", "posebench.sequence/1"},

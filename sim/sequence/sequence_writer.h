@@ -21,6 +21,10 @@
 //                                for a depth camera, no ground-truth images (no one is in them),
 //                                and no background/ folder at all when N = 0. The manifest's
 //                                cameras[i].background_frames gives N (0 when absent).
+//   DIR/<camera>/kinect_skeleton.jsonl   the camera's detectors (scenario detectors:), one line
+//   DIR/<camera>/openpose_body25/NNNNNNNNNNNN_keypoints.json   per frame / one file per frame
+//                                (sim/sequence/detections_json.h); the manifest's
+//                                cameras[i].detectors lists them
 //   DIR/movie.avi                Poser-style movie of the first camera, true skeleton drawn
 //                                (only with ground truth)
 //   DIR/contact_sheet.png        thumbnails of evenly spaced frames
@@ -32,11 +36,12 @@
 // k, HashCameraObservation: colour then depth), then, per frame and camera in order, the raw
 // bytes of colour, depth, exact depth and label images, then the frame's ground-truth line; it
 // does not depend on the PNG encoder. The observation hash covers only what an estimator sees:
-// the background frames as above (HashBackground), then per frame and camera in order,
-// HashCameraObservation. A sequence without background frames hashes exactly as it did before
-// they existed. Without ground truth (posebench export) the two are
-// equal; the manifest records both, so that estimates made on an export can be matched with a
-// live render of the same scenario.
+// the background frames as above (HashBackground), then per frame HashFrameObservation (each
+// camera's images, then each camera's detections; the sequence hash takes the detections after
+// the frame's images too, before its ground-truth line). A sequence without background frames
+// or detectors hashes exactly as it did before they existed. Without ground truth (posebench
+// export) the two are equal; the manifest records both, so that estimates made on an export
+// can be matched with a live render of the same scenario.
 #pragma once
 
 #include <cstdint>
@@ -114,13 +119,26 @@ class SequenceWriter {
   std::vector<int> thumbnail_frames_;
   std::string gt_path_, cameras_path_;
   std::unique_ptr<std::ofstream> gt_, cameras_;
+  /// Per camera: its kinect_skeleton.jsonl (null without that detector) and path.
+  std::vector<std::unique_ptr<std::ofstream>> kinect_;
+  std::vector<std::string> kinect_paths_;
 };
 
 /// Adds what one camera gave an estimator to a hash: the raw bytes of the colour image
 /// (CV_8UC3, row-major), then of the depth image (CV_32F metres) when it is not empty.
 void HashCameraObservation(const cv::Mat& bgr, const cv::Mat& depth_m, Sha256* sha);
-/// HashCameraObservation for each camera of the frame, in order.
+/// Adds one camera's detector outputs to a hash, in a canonical byte form (bench/PROTOCOL.md,
+/// "Hashes"): per channel present, kinect_skeleton then openpose_body25, the channel's name
+/// (its ASCII bytes), the number of people (uint64), then per person: kinect_skeleton its
+/// user_id (int64) and per NiTE joint x, y, z, confidence; openpose_body25 per BODY_25 keypoint
+/// x, y, confidence (float64); integers and doubles little-endian. Adds nothing for a camera
+/// without detectors.
+void HashDetections(const common::Detections& detections, Sha256* sha);
+/// What an estimator sees of one frame, as the observation hash covers it: HashCameraObservation
+/// for each camera in order, then HashDetections for each camera in order (nothing more for a
+/// frame without detectors). The same bytes for a live frame and its observation.
 void HashFrameObservation(const WorldFrame& frame, Sha256* sha);
+void HashFrameObservation(const common::Observation& observation, Sha256* sha);
 /// HashCameraObservation for each background frame, per camera in order, oldest first; adds
 /// nothing for an empty Background. The observation hash starts with it.
 void HashBackground(const common::Background& background, Sha256* sha);
