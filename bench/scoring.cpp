@@ -71,7 +71,7 @@ double ImageHeightPx(const sim::PersonView& v) {
 }
 
 bool HasPosition(const common::PersonEstimate& e, common::Outputs outputs) {
-  return FloorXz(e, outputs) || e.head_px;
+  return FloorXz(e, outputs) || e.head_px || (e.joints_px && common::Has(outputs, Output::kImageJoints));
 }
 
 }  // namespace
@@ -84,6 +84,18 @@ double SequenceScorer::MatchDistance(const common::PersonEstimate& e, const sim:
     const int head = common::Index(common::Joint::kSkullbase);
     if (!v.in_view[head]) return kInf;
     return (*e.head_px - v.joints_px[head]).norm() / (options_.image_gate_fraction * ImageHeightPx(v));
+  }
+  if (e.joints_px && common::Has(outputs_, Output::kImageJoints)) {
+    // A person whose head the detector missed (hidden behind someone): the median distance
+    // of the joints it gives to the true ones in view.
+    const sim::PersonView& v = p.views[static_cast<std::size_t>(e.camera_index)];
+    std::vector<double> distances;
+    for (int k = 0; k < common::kNumJoints; ++k) {
+      const Eigen::Vector2d& q = (*e.joints_px)[k];
+      if (v.in_view[k] && q.allFinite()) distances.push_back((q - v.joints_px[k]).norm());
+    }
+    if (distances.empty()) return kInf;
+    return metrics::Summarize(distances).median / (options_.image_gate_fraction * ImageHeightPx(v));
   }
   // No position: only the one person there can be it.
   return !has_position && people_present == 1 ? 1.0 : kInf;

@@ -12,8 +12,9 @@
 //   - the floor: the estimate's floor position, or else its humanoid_root joint, against the
 //     true humanoid_root over the floor, within floor_gate_m;
 //   - else the image: its head_px against the true skullbase pixel in the camera it names,
-//     within image_gate_fraction of the true person's height in that image (for a method that
-//     knows nothing in 3D);
+//     or else the median distance of its image joints to the true ones in view, within
+//     image_gate_fraction of the true person's height in that image (for a method that knows
+//     nothing in 3D);
 //   - else, having no position at all, it matches only when exactly one true person is present
 //     (a single-person method that gives, say, only a torso yaw keeps its meaning).
 // Each matched pair is scored like a single-person estimate; a present person without a match

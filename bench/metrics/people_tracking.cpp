@@ -90,10 +90,14 @@ PeopleFrameResult PeopleTrackingScorer::Add(const PeopleFrame& frame) {
   PeopleFrameResult r;
   r.estimate_of_truth.assign(static_cast<std::size_t>(num_truth), -1);
   std::vector<bool> estimate_taken(static_cast<std::size_t>(num_estimates), false);
-  // 1. Correspondences of the previous frame that still hold are kept.
+  // 1. Correspondences of the previous frame that still hold are kept. A track id that more
+  // than one estimate carries (a detector without identities gives them all 0) names no single
+  // correspondence: those go to the assignment.
+  std::map<int, int> id_count;
+  for (int id : frame.track_ids) ++id_count[id];
   for (int i = 0; i < num_truth; ++i) {
     const auto previous = previous_match_.find(frame.truth_ids[i]);
-    if (previous == previous_match_.end()) continue;
+    if (previous == previous_match_.end() || id_count[previous->second] != 1) continue;
     for (int j = 0; j < num_estimates; ++j) {
       if (estimate_taken[j] || frame.track_ids[j] != previous->second || !within_gate(i, j)) continue;
       r.estimate_of_truth[i] = j;

@@ -9,7 +9,9 @@
 //     left unmatched is a miss, an estimated one a false positive, and a true person matched
 //     to a track id other than the one it was last matched to (in any earlier frame) an
 //     identity switch. MOTA = 1 - (misses + false positives + switches) / true people, over the
-//     frames, as a percentage (it can be negative).
+//     frames, as a percentage (it can be negative). A track id that several estimates of one
+//     frame share (a detector without identities) keeps no correspondence: the assignment
+//     matches those afresh every frame.
 //   - IDF1 (Ristani et al., "Performance measures and a data set for multi-target, multi-camera
 //     tracking", 2016): true identities and track ids are matched once for the whole sequence
 //     (an optimal assignment maximising the frames where the pair is within the gate); IDF1 =

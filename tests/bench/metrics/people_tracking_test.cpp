@@ -169,6 +169,19 @@ TEST(PeopleTrackingScorer, IdentityMatchingWeighsFramesNotPairs) {
   EXPECT_EQ(scorer.IdTruePositives(), 9);
 }
 
+// A detector without identities (every track id 0): nothing is kept from the previous frame,
+// so people crossing are matched by distance, not to whichever id-0 estimate comes first.
+TEST(PeopleTrackingScorer, SharedTrackIdsAreMatchedAfreshEachFrame) {
+  PeopleTrackingScorer scorer;
+  scorer.Add(Frame({1, 2}, {0, 0}, {{0.1, 2.0}, {2.0, 0.1}}));
+  // Estimate 0 is now near 2 and within 1's gate too; estimate 1 is near 1 only. Keeping
+  // "1 -> first id-0 estimate within the gate" would take estimate 0 for 1 and leave 2 out.
+  const PeopleFrameResult r = scorer.Add(Frame({1, 2}, {0, 0}, {{0.9, 0.1}, {0.2, 3.0}}));
+  EXPECT_EQ(r.estimate_of_truth, (std::vector<int>{1, 0}));
+  EXPECT_EQ(r.misses, 0);
+  EXPECT_EQ(r.false_positives, 0);
+}
+
 TEST(PeopleTrackingScorer, NoPeopleGivesNaN) {
   PeopleTrackingScorer scorer;
   scorer.Add(Frame({}, {}, {}));
