@@ -234,12 +234,19 @@ int RunSweep(const std::vector<std::string>& argv) {
   }
   std::string metric = args.Option("metric").value_or("");
   if (metric.empty()) {
+    // In the order of the estimator's outputs (torso yaw before floor position), not the
+    // figures' alphabetical order.
     for (const auto& [key, doc] : runs.front().results) {
-      for (const auto& [fig, v] : doc["summary"]["figures"].items()) {
-        if (fig.find(".mean_error_") != std::string::npos && fig.find('.') == fig.rfind('.')) {
-          metric = fig;
-          break;
+      const json outputs = doc.value("outputs", json::array());
+      for (const json& output : outputs) {
+        if (!output.is_string()) continue;
+        for (const auto& [fig, v] : doc["summary"]["figures"].items()) {
+          if (fig.rfind(output.get<std::string>() + ".mean_error_", 0) == 0 && fig.find('.') == fig.rfind('.')) {
+            metric = fig;
+            break;
+          }
         }
+        if (!metric.empty()) break;
       }
       if (!metric.empty()) break;
     }

@@ -76,7 +76,9 @@ common::Estimate TorsoPcaEstimator::Process(const common::Observation& observati
   // of a turn to the person's own left.
   const double heading = std::atan2(forward.x(), forward.y());
   const double camera_heading = std::atan2(to_camera.x(), to_camera.y());
-  estimate.AddPerson(person.camera_index).torso_yaw_rad = common::WrapAngle(heading - camera_heading);
+  common::PersonEstimate& found_person = estimate.AddPerson(person.camera_index);
+  found_person.torso_yaw_rad = common::WrapAngle(heading - camera_heading);
+  found_person.floor_position_world_m = Eigen::Vector3d(mean.x(), 0.0, mean.y());
   estimate.valid = true;
   return estimate;
 }

@@ -4,7 +4,9 @@
 // the person in the depth image without labels (common/person_segmenter.h), takes the points
 // of the torso band, and reads the torso's left-right axis as the major principal axis of those
 // points projected on the floor; the facing direction is its perpendicular. Depth alone cannot tell
-// front from back, so it reports the hemisphere facing the camera: |yaw| <= 90 deg.
+// front from back, so it reports the hemisphere facing the camera: |yaw| <= 90 deg. It also
+// says where the torso band stands on the floor (its mean), which is how the harness tells
+// which of several people its yaw belongs to.
 #pragma once
 
 #include <string>
@@ -38,7 +40,7 @@ class TorsoPcaEstimator final : public common::DescribedEstimator<TorsoPcaEstima
                      "(front/back ambiguous: reports the camera-facing half)",
       .paper = "reference",
       .needs = common::InputSet(common::Input::kDepth),
-      .gives = common::OutputSet(common::Output::kTorsoYaw),
+      .gives = common::Output::kTorsoYaw | common::Output::kFloorPosition,
   };
 
   explicit TorsoPcaEstimator(const Options& options);

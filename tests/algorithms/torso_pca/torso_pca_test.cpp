@@ -21,7 +21,7 @@ TEST(TorsoPcaTest, DeclaresDepthInTorsoYawOut) {
   TorsoPcaEstimator estimator{TorsoPcaEstimator::Options{}};
   EXPECT_EQ(estimator.Name(), "torso_pca");
   EXPECT_EQ(estimator.Needs(), static_cast<common::Inputs>(common::Input::kDepth));
-  EXPECT_EQ(estimator.Gives(), static_cast<common::Outputs>(common::Output::kTorsoYaw));
+  EXPECT_EQ(estimator.Gives(), common::Output::kTorsoYaw | common::Output::kFloorPosition);
 }
 
 // A flat person (a cardboard cut-out, 5 cm thick): the visible surface is the shoulders' line
