@@ -1,13 +1,15 @@
 # The CI suite: what the README's test command runs and checks against the committed baseline
-# (reports/baseline/ci). Small on purpose: about 200 frames, well under a minute on 2 cores.
+# (reports/baseline/ci). Small on purpose: about 260 frames, well under a minute on 2 cores.
 suite: ci
-description: CI regression suite (torso orientation, floor position, posture) for the built-in estimators
+description: CI regression suite (torso orientation, floor position, posture, several people, the simulated detectors) for the built-in estimators
 scenarios:
   - wave_kinect.yaml
   - turn_in_place.yaml
   - ci_sitting.yaml
   - ci_lying.yaml
-estimators: [floor_centroid, torso_pca]
+  - ci_two_people.yaml
+  - ci_four_people.yaml
+estimators: [floor_centroid, torso_pca, kinect_skeleton, openpose_body25]
 check:
   # Results are deterministic: on the same binary and Mesa nothing moves. These tolerances
   # allow rounding and small, deliberate changes; a larger change must rewrite the baseline
@@ -38,6 +40,31 @@ check:
     floor_position.std_error_m: {max: 0.2}          # [0.088 m, ci_sitting]
     floor_position.max_error_m: {max: 0.5}          # [0.269 m, ci_sitting]
     posture.accuracy_percent: {min: 70}             # [88.3 %, ci_sitting]
+    # Several people: the depth reference estimators follow one person, so they find 1 of 2
+    # and 1 of 4 (DP and MOTA 50 % and 25 %); the floor error of whoever they follow grows when
+    # the walker passes behind the others.
+    ci_two_people/floor_centroid/detection.dp_percent: {min: 40}     # [50 %]
+    ci_two_people/torso_pca/detection.dp_percent: {min: 40}          # [50 %]
+    ci_two_people/torso_pca/torso_yaw.dp_percent: {min: 40}          # [50 %]
+    ci_four_people/floor_centroid/detection.dp_percent: {min: 20}    # [25 %]
+    ci_four_people/floor_centroid/floor_position.max_error_m: {max: 1.0}  # [0.63 m]
+    ci_four_people/floor_centroid/floor_position.std_error_m: {max: 0.4}  # [0.22 m]
+    ci_four_people/torso_pca/detection.dp_percent: {min: 20}         # [25 %]
+    ci_four_people/torso_pca/torso_yaw.dp_percent: {min: 20}         # [25 %]
+    ci_four_people/torso_pca/floor_position.max_error_m: {max: 1.0}  # [0.54 m]
+    tracking.mota_percent: {min: 15}                # [25 %, ci_four_people, one-person methods]
+    tracking.identity_switches: {max: 3}            # [0]
+    # The simulated detectors, scored as estimators (what a method built on them starts from).
+    kinect_skeleton/detection.dp_percent: {min: 45}     # [62 %, ci_four_people: the walker hidden]
+    kinect_skeleton/torso_yaw.dp_percent: {min: 45}     # [62 %]
+    kinect_skeleton/tracking.mota_percent: {min: 45}    # [62 %]
+    kinect_skeleton/torso_yaw.mean_error_deg: {max: 20} # [10.4 deg; paper 000's OpenNI: 10.15]
+    kinect_skeleton/torso_yaw.max_error_deg: {max: 90}  # [32 deg]
+    kinect_skeleton/joints.ade_m: {max: 0.2}            # [0.109 m]
+    openpose_body25/detection.dp_percent: {min: 80}     # [98.3 %]
+    openpose_body25/detection.false_detections: {max: 10}  # [2 people]
+    openpose_body25/image_joints.pck_percent: {min: 85}    # [97.4 %]
+    openpose_body25/image_joints.mean_error_px: {max: 15}  # [6.6 px]
   # CI machines are shared and noisy: speed fails only when an estimator's cost relative to
   # the reference workload measured in the same run doubles.
   speed_tolerance_ratio: 2.0
