@@ -81,10 +81,13 @@ struct KinectSkeletonOptions {
   /// Seconds between registration tries while a trackable person is not yet registered.
   /// Assumed.
   double registration_interval_s = 1.0;
-  /// Probability that one registration try succeeds. Starting value for the tuning to paper
-  /// 000 Table 1 (OpenNI registers within a few seconds in test cases 1, 3, 4 with DP 77-88 %,
-  /// late in case 2 with DP 25 %): mean delay acquisition_s + interval (1 - p) / p = 3.3 s.
-  double registration_success_probability = 0.3;
+  /// Probability that one registration try succeeds. Tuned to paper 000 Table 1 through the
+  /// harness (scenarios/paper000.yaml, six 28 s sequences like the paper's ~5000 frames in
+  /// six): OpenNI's DP averages 68.56 % over the sequences it registered at all (88, 25, 84,
+  /// 77 %), a mean delay of about 9 s of 28; the mean delay is acquisition_s + interval
+  /// (1 - p) / p, 9 s at p = 0.11 (0.3, the first guess, gave DP 86-96 %), and the geometric
+  /// spread of the delay gives both a case-1-like and a case-2-like sequence.
+  double registration_success_probability = 0.11;
   /// Probability that a trackable episode is never registered (NiTE "couldn't effectively cope
   /// with the initialization problem"). Paper 000 Table 1: 2 of 6 sequences with DP 0 %.
   double unregistrable_probability = 0.33;

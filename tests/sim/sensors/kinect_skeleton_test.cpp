@@ -170,7 +170,12 @@ TEST(KinectSkeletonTest, NiteTorsoYawFollowsTheGroundTruthConvention) {
 
 TEST(KinectSkeletonTest, OutputDependsOnlyOnTheFrameNotOnTheCallOrder) {
   const Scene scene({Busy, Still(1.0, -0.5, 0.3)}, 2.5);
-  KinectSkeletonModel in_order(KinectSkeletonOptions{});
+  // Registration made quick and sure, so that most frames have skeletons to compare (the
+  // defaults, tuned to paper 000, leave a 30 s sequence unregistered a third of the time).
+  KinectSkeletonOptions quick;
+  quick.registration_success_probability = 0.5;
+  quick.unregistrable_probability = 0.0;
+  KinectSkeletonModel in_order(quick);
   std::vector<std::vector<SkeletonDetection>> sequence;
   int with_skeleton = 0;
   for (int f = 0; f < 900; ++f) {
@@ -179,14 +184,14 @@ TEST(KinectSkeletonTest, OutputDependsOnlyOnTheFrameNotOnTheCallOrder) {
   }
   ASSERT_GT(with_skeleton, 100);  // the test means something only if people are tracked
   for (const int f : {0, 1, 45, 300, 611, 899}) {
-    KinectSkeletonModel alone(KinectSkeletonOptions{});
+    KinectSkeletonModel alone(quick);
     EXPECT_TRUE(Same(alone.Detect(scene.Frame(f)), sequence[f])) << f;
   }
-  KinectSkeletonModel backwards(KinectSkeletonOptions{});
+  KinectSkeletonModel backwards(quick);
   for (int f = 899; f >= 0; f -= 7) EXPECT_TRUE(Same(backwards.Detect(scene.Frame(f)), sequence[f])) << f;
   // A second model in the same order gives the same bytes; another seed does not.
-  KinectSkeletonModel again(KinectSkeletonOptions{});
-  KinectSkeletonModel other_seed(KinectSkeletonOptions{});
+  KinectSkeletonModel again(quick);
+  KinectSkeletonModel other_seed(quick);
   bool all_same = true, seed_differs = false;
   for (int f = 0; f < 900; ++f) {
     all_same &= Same(again.Detect(scene.Frame(f)), sequence[f]);
@@ -291,10 +296,19 @@ TEST(KinectSkeletonTest, RegistrationSucceedsWithTheConfiguredProbabilities) {
       (1 - o.unregistrable_probability) * std::pow(1 - o.registration_success_probability, 19);
   // Binomial standard error with 300 seeds is 0.027; 3.5 of them.
   EXPECT_NEAR(static_cast<double>(never) / kSeeds, never_expected, 0.095);
-  const double delay_expected = o.acquisition_s + o.registration_interval_s *
-                                                      (1 - o.registration_success_probability) /
-                                                      o.registration_success_probability;
-  EXPECT_NEAR(delay_sum_s / registered, delay_expected, 0.6);
+  // The mean delay of the sequences that registered within the 19 tries: try k (k = 1..19,
+  // at acquisition + (k - 1) interval) succeeds with probability p (1 - p)^(k - 1).
+  const double p = o.registration_success_probability;
+  double weight = 0, weighted_delay = 0;
+  for (int k = 1; k <= 19; ++k) {
+    const double w = p * std::pow(1 - p, k - 1);
+    weight += w;
+    weighted_delay += w * (o.acquisition_s + (k - 1) * o.registration_interval_s);
+  }
+  const double delay_expected = weighted_delay / weight;
+  // The delay's spread is about 5 s at p = 0.11; over ~130 registered seeds its mean's
+  // standard error is about 0.45 s: 0.9 is two of them plus a frame's rounding.
+  EXPECT_NEAR(delay_sum_s / registered, delay_expected, 0.9);
 }
 
 TEST(KinectSkeletonTest, JointsHiddenByAPropAreInferredWithALargerError) {

@@ -1,0 +1,24 @@
+name: paper000_test_case_4
+description: Paper 000's kind of test sequence 4 - one user roughly facing a Kinect v1 at 1.8 m in an office, raising hands, rotating, bending and stretching for 28 s (Table 1's OpenNI comparison).
+fps: 15
+frames: 420
+seed: 104
+people:
+  - preset: female_p05
+    start: {x_m: 0.2, z_m: 0.0, yaw_deg: 30}
+    motion:
+      - {clip: wave, duration_s: 4, side: right}
+      - {clip: stretch, duration_s: 4}
+      - {clip: turn_torso, duration_s: 5, angle_deg: 45}
+      - {clip: point_sideways, duration_s: 5, side: right}
+      - {clip: bend_forward, duration_s: 5, angle_deg: 35}
+      - {clip: raise_hand, duration_s: 5, side: left}
+props:
+  - {kind: table, position_m: [1.4, 0, -0.8], yaw_deg: 15}
+  - {kind: chair, position_m: [-1.3, 0, -0.6], yaw_deg: 40}
+cameras:
+  - name: kinect
+    model: kinect_v1
+    position_m: [0.0, 1.2, 1.8]
+    look_at_m: [0.0, 1.0, 0.0]
+    detectors: [kinect_skeleton]
