@@ -40,6 +40,9 @@ const std::vector<Headline>& Headlines() {
       {"joint_angles.mean_error_deg", "DOF mean error (deg)"},
       {"floor_position.mean_error_m", "floor error (m)"},
       {"posture.accuracy_percent", "posture accuracy (%)"},
+      {"image_joints.pck_percent", "image PCK (%)"},
+      {"tracking.mota_percent", "MOTA (%)"},
+      {"tracking.identity_switches", "ID switches"},
   };
   return headlines;
 }
