@@ -27,6 +27,22 @@ double MsSince(Clock::time_point start) {
 class WorldSource final : public FrameSource {
  public:
   explicit WorldSource(std::unique_ptr<sim::World> world) : world_(std::move(world)) {}
+  std::vector<DetectorSource> DetectorSources() const override {
+    std::vector<DetectorSource> out;
+    for (const sim::CameraSpec& c : world_->scenario().cameras) {
+      if (c.detectors.kinect_skeleton) {
+        out.push_back({c.name, common::kKinectSkeletonName,
+                       "simulated NiTE skeleton tracker, error model of sim/sensors/kinect_skeleton.h",
+                       common::OptionValuesOf(*c.detectors.kinect_skeleton)});
+      }
+      if (c.detectors.openpose_body25) {
+        out.push_back({c.name, common::kOpenPoseBody25Name,
+                       "simulated OpenPose BODY_25, error model of sim/sensors/openpose_body25.h",
+                       common::OptionValuesOf(*c.detectors.openpose_body25)});
+      }
+    }
+    return out;
+  }
   const std::string& ScenarioName() const override { return world_->scenario().name; }
   std::string ScenarioFile() const override { return world_->scenario().source_path; }
   int NumFrames() const override { return world_->NumFrames(); }
@@ -71,6 +87,18 @@ class WorldSource final : public FrameSource {
 class SequenceSource final : public FrameSource {
  public:
   explicit SequenceSource(std::unique_ptr<sim::SequenceReader> reader) : reader_(std::move(reader)) {}
+  std::vector<DetectorSource> DetectorSources() const override {
+    std::vector<DetectorSource> out;
+    for (const sim::SequenceCamera& c : reader_->cameras()) {
+      for (const std::string& d : c.detectors) {
+        out.push_back({c.name, d, "read from the sequence folder (" + c.name + "/" +
+                                      (d == common::kKinectSkeletonName ? "kinect_skeleton.jsonl" : "openpose_body25/") +
+                                      "): simulated when posebench rendered it, or a real detector's output put there",
+                       {}});
+      }
+    }
+    return out;
+  }
   const std::string& ScenarioName() const override { return reader_->scenario_name(); }
   std::string ScenarioFile() const override { return reader_->dir(); }
   int NumFrames() const override { return reader_->NumFrames(); }
@@ -103,6 +131,24 @@ std::unique_ptr<FrameSource> MakeSequenceSource(std::unique_ptr<sim::SequenceRea
   return std::make_unique<SequenceSource>(std::move(reader));
 }
 
+namespace {
+
+// The detector channels an estimator reads, with their error models and options.
+json SourcesJson(const SequenceRunResult& sequence, const EstimatorRunResult& estimator) {
+  json out = json::array();
+  for (const DetectorSource& s : sequence.detector_sources) {
+    const bool reads = (s.detector == common::kKinectSkeletonName && common::Has(estimator.needs, common::Input::kKinectSkeleton)) ||
+                       (s.detector == common::kOpenPoseBody25Name && common::Has(estimator.needs, common::Input::kOpenPoseBody25));
+    if (!reads) continue;
+    json options = json::object();
+    for (const auto& [k, v] : s.options) options[k] = v;
+    out.push_back(json{{"camera", s.camera}, {"detector", s.detector}, {"model", s.model}, {"options", options}});
+  }
+  return out;
+}
+
+}  // namespace
+
 json InputsJson(common::Inputs inputs) {
   json out = json::array();
   for (common::Input i : common::kAllInputs) {
@@ -128,6 +174,7 @@ bool RunSequence(FrameSource& source, const std::vector<EstimatorSpec>& specs,
   result.renderer = source.RendererDescription();
   result.frames = source.NumFrames();
   result.fps = source.Fps();
+  result.detector_sources = source.DetectorSources();
 
   // The empty scene before the sequence: every estimator gets it at Reset, and it leads the
   // observation hash (as in a sequence folder's manifest).
@@ -250,7 +297,7 @@ json ResultsJson(const std::string& suite, const SequenceRunResult& sequence,
       {"outputs", OutputsJson(estimator.gives)},
       // Outside help an estimator was given (a simulated detector, an initial skeleton), each
       // with its noise model; the reference estimators need none.
-      {"sources", json::array()},
+      {"sources", SourcesJson(sequence, estimator)},
       {"sequence",
        {{"origin", sequence.origin},
         {"frames", sequence.frames},

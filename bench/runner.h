@@ -18,6 +18,16 @@
 
 namespace posebench::bench {
 
+/// A detector channel of a sequence (a camera's `detectors:`): outside help an estimator that
+/// starts from it was given, named in its results with the detector's error model.
+struct DetectorSource {
+  std::string camera;    ///< the camera's name
+  std::string detector;  ///< common::kKinectSkeletonName or kOpenPoseBody25Name
+  std::string model;     ///< where its output comes from and its error model
+  /// The model's options as they ran (empty when read from a folder, which does not say).
+  std::vector<std::pair<std::string, std::string>> options;
+};
+
 /// Where frames come from. Read() fills cameras (observation and, where known, the exact
 /// render) and people (the truth) of frame `index`, reusing the frame's buffers.
 class FrameSource {
@@ -36,6 +46,8 @@ class FrameSource {
   /// (while the producing thread reads the next frame): the live source applies its sensor
   /// noise here, which moves ~4 ms of a Kinect frame off the rendering thread.
   virtual void Complete(sim::WorldFrame*) {}
+  /// The sequence's detector channels, for the results of the estimators that read them.
+  virtual std::vector<DetectorSource> DetectorSources() const { return {}; }
   /// The cameras' empty-scene frames recorded before the sequence (scenario
   /// background_frames), which every estimator receives at Reset; an empty Background when no
   /// camera has any. Called once, before the first Read.
@@ -86,6 +98,7 @@ struct SequenceRunResult {
   double fps = 0;
   std::string observation_hash;   ///< SHA-256 of what the estimators saw
   std::vector<double> source_ms;  ///< render (or read) time per frame, milliseconds
+  std::vector<DetectorSource> detector_sources;
   /// True people present (seen by any camera) per frame: what speed is reported against.
   std::vector<int> people_in_view;
   /// The reference workload's times on the estimating thread during the run, milliseconds.

@@ -99,6 +99,16 @@ TEST(DetectorsRunTest, KinectSkeletonEstimatorGivesPeopleLiveAndReadBack) {
   ASSERT_EQ(read.estimators.size(), 1u);
   EXPECT_EQ(read.estimators[0].scorer->CountsJson(), counts);
   EXPECT_EQ(ResultsJson("s", read, read.estimators[0])["summary"], ResultsJson("s", live, live.estimators[0])["summary"]);
+  // The results name the help the estimator had: the detector, its error model and options
+  // live; the folder it was read from otherwise.
+  const nlohmann::json live_sources = ResultsJson("s", live, live.estimators[0])["sources"];
+  ASSERT_EQ(live_sources.size(), 1u);
+  EXPECT_EQ(live_sources[0]["detector"], "kinect_skeleton");
+  EXPECT_NE(live_sources[0]["model"].get<std::string>().find("sim/sensors/kinect_skeleton.h"), std::string::npos);
+  EXPECT_TRUE(live_sources[0]["options"].contains("acquisition_s"));
+  const nlohmann::json read_sources = ResultsJson("s", read, read.estimators[0])["sources"];
+  ASSERT_EQ(read_sources.size(), 1u);
+  EXPECT_NE(read_sources[0]["model"].get<std::string>().find("kinect_skeleton.jsonl"), std::string::npos);
 
   // Without the detector the estimator is skipped: it has nothing to read.
   auto plain = Live(WriteScenario(dir, false));
