@@ -1,7 +1,8 @@
 // Every registered estimator's per-frame cost, with no benchmark code of its own: one case per
 // estimator (BM_Estimator/NAME), Process on a fixed set of rendered frames, rendered once per
 // process outside the timing loop. The first set is ten frames of the real avatar waving in the
-// furnished room, seen by a 640x480 Kinect with sensor noise; an estimator that needs what it
+// furnished room, seen by a 640x480 Kinect with sensor noise and both simulated detectors
+// (NiTE registering at once); an estimator that needs what it
 // lacks (a fish-eye, several views) gets the same frames with a 185-degree fish-eye added. One
 // iteration is one frame, cycling through the set (a new pass is a new sequence: Reset); items/s
 // are frames/s on one core. The label names the set and how many of its frames had an estimate.
@@ -29,7 +30,9 @@ props:
   - {kind: chair, position_m: [1.0, 0, -0.5]}
   - {kind: table, position_m: [-1.3, 0, -0.8], yaw_deg: 15}
 cameras:
-  - {name: kinect, model: kinect_v1, position_m: [0, 1.1, 2.8], look_at_m: [0, 1, 0]}
+  - {name: kinect, model: kinect_v1, position_m: [0, 1.1, 2.8], look_at_m: [0, 1, 0],
+     detectors: [{name: kinect_skeleton, acquisition_s: 0.1, registration_success_probability: 1,
+                  unregistrable_probability: 0}, openpose_body25]}
 )";
 constexpr const char* kFisheye = R"(
   - {name: fisheye, model: fisheye, width_px: 640, height_px: 480, fov_deg: 185,
