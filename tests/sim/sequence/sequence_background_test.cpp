@@ -14,6 +14,7 @@
 #include "sim/sequence/sha256.h"
 #include "sim/world.h"
 #include "tests/testing/temp_dir.h"
+#include "tests/testing/write_sequence.h"
 
 namespace posebench::sim {
 namespace {
@@ -66,43 +67,12 @@ bool SameBytes(const cv::Mat& a, const cv::Mat& b) {
   return true;
 }
 
-struct Written {
-  common::Background background;  ///< live
-  std::string sequence_hash, observation_hash, live_observation_hash;
-};
+using testing::WrittenSequence;
 
 /// Renders yaml into dir; write_background = false leaves WriteBackground uncalled.
-Written RenderAndWrite(const std::string& yaml, const fs::path& dir, bool ground_truth,
-                       bool write_background = true) {
-  Scenario scenario;
-  std::string error;
-  EXPECT_TRUE(ParseScenario(yaml, "background_seq.yaml", &scenario, &error)) << error;
-  auto world = World::Create(scenario, WorldOptions{}, &error);
-  EXPECT_TRUE(world) << error;
-  SequenceWriterOptions options;
-  options.ground_truth = ground_truth;
-  options.movie = false;
-  options.contact_sheet = false;
-  auto writer = SequenceWriter::Open(dir.string(), scenario, options, &error);
-  EXPECT_TRUE(writer) << error;
-  Written out;
-  BackgroundOf(world.get(), &out.background);
-  if (write_background) {
-    EXPECT_TRUE(writer->WriteBackground(out.background, &error)) << error;
-  }
-  Sha256 live;
-  HashBackground(out.background, &live);
-  WorldFrame frame;
-  for (int i = 0; i < world->NumFrames(); ++i) {
-    world->RenderFrame(i, &frame);
-    HashFrameObservation(frame, &live);
-    EXPECT_TRUE(writer->Write(frame, &error)) << error;
-  }
-  EXPECT_TRUE(writer->Finish(&error)) << error;
-  out.sequence_hash = writer->sequence_hash();
-  out.observation_hash = writer->observation_hash();
-  out.live_observation_hash = live.HexDigest();
-  return out;
+WrittenSequence RenderAndWrite(const std::string& yaml, const fs::path& dir, bool ground_truth,
+                               bool write_background = true) {
+  return testing::WriteSequence(yaml, "background_seq.yaml", dir, {ground_truth, write_background});
 }
 
 nlohmann::json Manifest(const fs::path& dir) {
@@ -112,7 +82,7 @@ nlohmann::json Manifest(const fs::path& dir) {
 
 TEST(SequenceBackgroundTest, WritesAndReadsBackTheSameImages) {
   const testing::TempDir root;
-  const Written w = RenderAndWrite(kWithBackground, root / "seq", true);
+  const WrittenSequence w = RenderAndWrite(kWithBackground, root / "seq", true);
   const fs::path seq = root / "seq";
   for (const char* f : {"cam/background/color/000000.png", "cam/background/color/000001.png",
                         "cam/background/depth_m/000001.f32", "cam/background/depth_mm/000001.png",
@@ -154,10 +124,10 @@ TEST(SequenceBackgroundTest, WritesAndReadsBackTheSameImages) {
 
 TEST(SequenceBackgroundTest, HashesCoverTheBackgroundAndAreUnchangedWithout) {
   const testing::TempDir root;
-  const Written with = RenderAndWrite(kWithBackground, root / "with", true);
-  const Written without = RenderAndWrite(Scene("", ""), root / "without", true);
-  const Written zero = RenderAndWrite(Scene("    background_frames: 0\n", ""), root / "zero", true);
-  const Written uncalled = RenderAndWrite(Scene("", ""), root / "uncalled", true, false);
+  const WrittenSequence with = RenderAndWrite(kWithBackground, root / "with", true);
+  const WrittenSequence without = RenderAndWrite(Scene("", ""), root / "without", true);
+  const WrittenSequence zero = RenderAndWrite(Scene("    background_frames: 0\n", ""), root / "zero", true);
+  const WrittenSequence uncalled = RenderAndWrite(Scene("", ""), root / "uncalled", true, false);
   // Without background frames the hashes are what they were before they existed.
   EXPECT_EQ(zero.sequence_hash, without.sequence_hash);
   EXPECT_EQ(uncalled.sequence_hash, without.sequence_hash);
@@ -173,7 +143,7 @@ TEST(SequenceBackgroundTest, HashesCoverTheBackgroundAndAreUnchangedWithout) {
   ASSERT_TRUE(reader->ComputeObservationHash(&read_hash, &error)) << error;
   EXPECT_EQ(read_hash, with.observation_hash);
   // An export: observations only, its sequence hash its observation hash.
-  const Written exported = RenderAndWrite(kWithBackground, root / "export", false);
+  const WrittenSequence exported = RenderAndWrite(kWithBackground, root / "export", false);
   EXPECT_EQ(exported.sequence_hash, exported.observation_hash);
   EXPECT_EQ(exported.observation_hash, with.observation_hash);
   EXPECT_TRUE(fs::exists(root / "export/cam/background/depth_m/000001.f32"));

@@ -17,6 +17,7 @@
 #include "sim/sequence/sha256.h"
 #include "sim/world.h"
 #include "tests/testing/temp_dir.h"
+#include "tests/testing/write_sequence.h"
 
 namespace posebench::sim {
 namespace {
@@ -60,36 +61,9 @@ std::string ReadAll(const fs::path& p) {
 
 void WriteAll(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 
-struct Live {
-  std::vector<WorldFrame> frames;
-  std::string observation_hash;
-};
-
-Live RenderAndWrite(const fs::path& dir, bool ground_truth) {
-  Scenario scenario;
-  std::string error;
-  EXPECT_TRUE(ParseScenario(kScene, "detectors_seq.yaml", &scenario, &error)) << error;
-  auto world = World::Create(scenario, WorldOptions{}, &error);
-  EXPECT_TRUE(world) << error;
-  SequenceWriterOptions o;
-  o.ground_truth = ground_truth;
-  o.movie = false;
-  o.contact_sheet = false;
-  auto writer = SequenceWriter::Open(dir.string(), scenario, o, &error);
-  EXPECT_TRUE(writer) << error;
-  Live live;
-  Sha256 sha;
-  EXPECT_TRUE(writer->WriteBackground(common::Background{}, &error)) << error;
-  for (int i = 0; i < world->NumFrames(); ++i) {
-    WorldFrame f;
-    world->RenderFrame(i, &f);
-    HashFrameObservation(f, &sha);
-    EXPECT_TRUE(writer->Write(f, &error)) << error;
-    live.frames.push_back(f);
-  }
-  EXPECT_TRUE(writer->Finish(&error)) << error;
-  live.observation_hash = sha.HexDigest();
-  EXPECT_EQ(writer->observation_hash(), live.observation_hash);
+testing::WrittenSequence RenderAndWrite(const fs::path& dir, bool ground_truth) {
+  testing::WrittenSequence live = testing::WriteSequence(kScene, "detectors_seq.yaml", dir, {ground_truth, true});
+  EXPECT_EQ(live.observation_hash, live.live_observation_hash);
   return live;
 }
 
@@ -102,7 +76,7 @@ std::string OpenError(const fs::path& dir) {
 TEST(SequenceDetectorsTest, WrittenAndReadBackBitForBit) {
   const testing::TempDir tmp;
   const fs::path dir = tmp / "seq";
-  const Live live = RenderAndWrite(dir, /*ground_truth=*/true);
+  const testing::WrittenSequence live = RenderAndWrite(dir, /*ground_truth=*/true);
   ASSERT_EQ(live.frames.size(), 3u);
   ASSERT_TRUE(live.frames[0].cameras[0].detections.kinect_skeleton);
   ASSERT_FALSE(live.frames[0].cameras[0].detections.kinect_skeleton->empty());
@@ -156,7 +130,7 @@ TEST(SequenceDetectorsTest, WrittenAndReadBackBitForBit) {
 TEST(SequenceDetectorsTest, AnExportHasThemAndItsSequenceHashIsItsObservationHash) {
   const testing::TempDir tmp;
   const fs::path dir = tmp / "export";
-  const Live live = RenderAndWrite(dir, /*ground_truth=*/false);
+  const testing::WrittenSequence live = RenderAndWrite(dir, /*ground_truth=*/false);
   const nlohmann::json manifest = nlohmann::json::parse(ReadAll(dir / "manifest.json"));
   EXPECT_EQ(manifest["sequence_hash_sha256"], live.observation_hash);
   EXPECT_EQ(manifest["observation_hash_sha256"], live.observation_hash);
