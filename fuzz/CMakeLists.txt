@@ -18,6 +18,11 @@ set(POSEBENCH_FUZZ_SOURCES
   ${PROJECT_SOURCE_DIR}/sim/motion/motion.cpp
   ${PROJECT_SOURCE_DIR}/sim/scenario/scenario.cpp
   ${PROJECT_SOURCE_DIR}/sim/scenario/yaml_checked.cpp
+  # A camera's detectors: their options are parsed and checked with the scenario.
+  ${PROJECT_SOURCE_DIR}/sim/sensors/kinect_skeleton.cpp
+  ${PROJECT_SOURCE_DIR}/sim/sensors/openpose_body25.cpp
+  ${PROJECT_SOURCE_DIR}/sim/sensors/detector_input.cpp
+  ${PROJECT_SOURCE_DIR}/sim/ground_truth.cpp
   ${PROJECT_SOURCE_DIR}/sim/sequence/json_fields.cpp
   ${PROJECT_SOURCE_DIR}/sim/sequence/ground_truth_json.cpp
   ${PROJECT_SOURCE_DIR}/sim/sequence/staged_folder.cpp
