@@ -26,6 +26,7 @@ set(POSEBENCH_FUZZ_SOURCES
   ${PROJECT_SOURCE_DIR}/sim/sequence/json_fields.cpp
   ${PROJECT_SOURCE_DIR}/sim/sequence/ground_truth_json.cpp
   ${PROJECT_SOURCE_DIR}/sim/sequence/staged_folder.cpp
+  ${PROJECT_SOURCE_DIR}/sim/sequence/detections_json.cpp
   ${PROJECT_SOURCE_DIR}/bench/check.cpp
   ${PROJECT_SOURCE_DIR}/bench/estimate_json.cpp
   ${PROJECT_SOURCE_DIR}/bench/registry.cpp
@@ -36,7 +37,7 @@ add_library(posebench_fuzz_parsers STATIC ${POSEBENCH_FUZZ_SOURCES})
 target_link_libraries(posebench_fuzz_parsers
   PUBLIC posebench_common posebench_reference yaml-cpp nlohmann_json::nlohmann_json)
 
-set(POSEBENCH_FUZZ_TARGETS scenario bvh estimates run_folder)
+set(POSEBENCH_FUZZ_TARGETS scenario bvh estimates run_folder detections)
 foreach(name IN LISTS POSEBENCH_FUZZ_TARGETS)
   add_executable(fuzz_${name} ${name}_fuzz.cpp)
   target_link_libraries(fuzz_${name} PRIVATE posebench_fuzz_parsers)

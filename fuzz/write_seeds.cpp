@@ -1,14 +1,16 @@
 // Writes the seeds that exist in the repository only as code: the BVH rigs the retargeting tests
 // build (tests/sim/motion/bvh_fixtures.h, one file per naming scheme, with the test poses) and
-// an estimates file with every output, through the library's own writer. scripts/fuzz.sh runs
-// it into its work folder; the other seeds are the repository's files themselves.
-//   write_seeds BVH_DIR ESTIMATES_DIR
+// an estimates file with every output, and a kinect_skeleton line and an OpenPose keypoints file,
+// through the library's own writers. scripts/fuzz.sh runs it into its work folder; the other
+// seeds are the repository's files themselves.
+//   write_seeds BVH_DIR ESTIMATES_DIR DETECTIONS_DIR
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "bench/estimate_json.h"
+#include "sim/sequence/detections_json.h"
 #include "tests/sim/motion/bvh_fixtures.h"
 
 namespace fs = std::filesystem;
@@ -16,13 +18,31 @@ namespace fx = posebench::sim::bvh_fixtures;
 namespace common = posebench::common;
 
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: write_seeds BVH_DIR ESTIMATES_DIR\n");
+  if (argc != 4) {
+    std::fprintf(stderr, "usage: write_seeds BVH_DIR ESTIMATES_DIR DETECTIONS_DIR\n");
     return 2;
   }
-  const fs::path bvh_dir = argv[1], est_dir = argv[2];
+  const fs::path bvh_dir = argv[1], est_dir = argv[2], det_dir = argv[3];
   fs::create_directories(bvh_dir);
   fs::create_directories(est_dir);
+  fs::create_directories(det_dir);
+  {
+    common::SkeletonDetection user;
+    user.user_id = 2;
+    for (int j = 0; j < common::kNumNiteJoints; ++j) {
+      user.joints_camera_m[j] = Eigen::Vector3d(0.01 * j - 0.1, 0.3 - 0.05 * j, 2.5 + 0.001 * j);
+      user.confidence[j] = j % 3 == 0 ? 0.5 : 1.0;
+    }
+    std::ofstream(det_dir / "kinect_skeleton_line.json", std::ios::binary)
+        << posebench::sim::KinectSkeletonLine(7, {user, user});
+    common::KeypointDetection person;
+    for (int k = 0; k < common::kNumBody25; ++k) {
+      person.keypoints_px[k] = Eigen::Vector2d(300.5 + k, 100.25 + 11 * k);
+      person.confidence[k] = k % 5 == 0 ? 0.0 : 0.7;
+    }
+    std::ofstream(det_dir / posebench::sim::OpenPoseFileName(7), std::ios::binary)
+        << posebench::sim::OpenPoseKeypointsText({person});
+  }
   std::vector<fx::Fixture> rigs = fx::AllBuiltinSchemeRigs();
   rigs.push_back(fx::BlenderRig());
   for (const fx::Fixture& rig : rigs) {

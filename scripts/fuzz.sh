@@ -5,7 +5,7 @@
 # out-of-memory (over 2 GB), naming the reproducer; rerun one with
 #   build-fuzz/fuzz/fuzz_TARGET REPRODUCER
 #
-#   scripts/fuzz.sh [SECONDS] [TARGET...]     TARGET: scenario bvh estimates run_folder (all)
+#   scripts/fuzz.sh [SECONDS] [TARGET...]     TARGET: scenario bvh estimates run_folder detections (all)
 #
 # Installs clang and libFuzzer first (scripts/install-deps.sh fuzz), so it runs on a fresh
 # Debian 12. Work folder build-fuzz/work (git-ignored): seeds/ (copied from the repository on
@@ -15,7 +15,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 [ $# -gt 0 ] && shift
-all=(scenario bvh estimates run_folder)
+all=(scenario bvh estimates run_folder detections)
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=("${all[@]}")
 for t in "${targets[@]}"; do
@@ -45,7 +45,7 @@ for f in assets/mocap/*.bvh; do
        n < 0 || /^Frame Time:/ { print; next }
        n > 0 { print; n-- }' "$f" | tr -d '\r' > "$work/seeds/bvh/$(basename "$f")"
 done
-"$bin/fuzz_write_seeds" "$work/seeds/bvh" "$work/seeds/estimates"
+"$bin/fuzz_write_seeds" "$work/seeds/bvh" "$work/seeds/estimates" "$work/seeds/detections"
 # Estimates: the examples in the protocol's documentation, one file per example block.
 awk '/^```json$/ { n++; out = sprintf("'"$work"'/seeds/estimates/protocol_%02d.jsonl", n); next }
      /^```/ { out = ""; next }
