@@ -91,6 +91,18 @@ LabelStats ScanLabels(const cv::Mat& part_id, const cv::Mat& person_id, std::uin
 
 }  // namespace
 
+std::optional<bool> SurfaceInFront(const common::CameraModel& camera, const Eigen::Vector3d& p_camera,
+                                   float depth_m) {
+  if (std::holds_alternative<common::PinholeCamera>(camera)) {
+    return depth_m != 0.0f && depth_m < p_camera.z() - kOcclusionToleranceM;
+  }
+  // Fish-eye depth is z along the optical axis; compare distances along the ray.
+  const double distance = p_camera.norm();
+  const double cos_axis = p_camera.z() / distance;
+  if (std::abs(cos_axis) < 0.05) return std::nullopt;
+  return depth_m != 0.0f && depth_m / cos_axis < distance - kOcclusionToleranceM;
+}
+
 PersonView MakePersonView(const PersonTruth& truth, const common::SkeletonState& state,
                           const common::CameraModel& camera,
                           const Eigen::Isometry3d& T_world_camera, const cv::Mat& depth_m,
@@ -98,7 +110,6 @@ PersonView MakePersonView(const PersonTruth& truth, const common::SkeletonState&
   PersonView v;
   const Eigen::Isometry3d T_camera_world = T_world_camera.inverse();
   const int w = common::Width(camera), h = common::Height(camera);
-  const bool fisheye = std::holds_alternative<common::FisheyeCamera>(camera);
   for (int j = 0; j < common::kNumJoints; ++j) {
     const Eigen::Vector3d pc = T_camera_world * truth.joints_world_m[j];
     v.joints_camera_m[j] = pc;
@@ -111,19 +122,8 @@ PersonView MakePersonView(const PersonTruth& truth, const common::SkeletonState&
     v.joints_px[j] = *uv;
     v.in_view[j] = true;
     if (depth_m.empty()) continue;
-    const float d = depth_m.at<float>(py, px);
-    if (!fisheye) {
-      v.visible[j] = d == 0.0f || d >= pc.z() - kOcclusionToleranceM;
-    } else {
-      // Fish-eye depth is z along the optical axis; compare distances along the ray.
-      const double cos_axis = pc.z() / pc.norm();
-      if (std::abs(cos_axis) < 0.05) {
-        v.visible[j] = person_id.at<std::uint8_t>(py, px) == truth.person_id;
-      } else {
-        const double surface = d / cos_axis;
-        v.visible[j] = d == 0.0f || surface >= pc.norm() - kOcclusionToleranceM;
-      }
-    }
+    const std::optional<bool> in_front = SurfaceInFront(camera, pc, depth_m.at<float>(py, px));
+    v.visible[j] = in_front ? !*in_front : person_id.at<std::uint8_t>(py, px) == truth.person_id;
   }
   const Eigen::Vector3d cam = T_world_camera.translation();
   const Eigen::Vector3d root = truth.joints_world_m[Index(Joint::kHumanoidRoot)];

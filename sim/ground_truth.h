@@ -10,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -43,6 +44,14 @@ struct PersonView {
 
 /// Half the depth of a torso: how far in front of a joint its own surface may be.
 inline constexpr double kOcclusionToleranceM = 0.15;
+
+/// The occlusion test of the ground truth and of the simulated detectors: whether the rendered
+/// surface at a point's pixel lies more than kOcclusionToleranceM in front of the point.
+/// p_camera is in the OpenCV camera frame; depth_m is the exact z-depth at its pixel (0 =
+/// nothing rendered: nothing in front). nullopt where depth cannot tell: a fish-eye ray within
+/// about 3 degrees of 90 off the axis, where z is near 0; the caller decides by the labels.
+std::optional<bool> SurfaceInFront(const common::CameraModel& camera, const Eigen::Vector3d& p_camera,
+                                   float depth_m);
 
 struct PersonTruth {
   int person_id = 0;

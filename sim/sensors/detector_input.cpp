@@ -35,20 +35,15 @@ PointView ViewPoint(const DetectorFrame& frame, int person_index, const Eigen::V
   const int x = static_cast<int>(px), y = static_cast<int>(py);
   const float d = frame.depth_m.at<float>(y, x);
   if (d <= 0.0f) return view;
+  // The ground truth's test; where depth cannot tell (a fish-eye ray near 90 degrees off the
+  // axis) only another person's pixel hides the point.
+  const std::optional<bool> in_front = SurfaceInFront(frame.model, p_camera, d);
   bool hidden = false;
-  if (std::holds_alternative<common::PinholeCamera>(frame.model)) {
-    hidden = d < p_camera.z() - kOcclusionToleranceM;
+  if (in_front) {
+    hidden = *in_front;
   } else {
-    // Fish-eye depth is z along the optical axis; compare distances along the ray. Near 90
-    // degrees off-axis z says nothing: there only another person's pixel hides the point.
-    const double distance = p_camera.norm();
-    const double cos_axis = p_camera.z() / distance;
-    if (std::abs(cos_axis) < 0.05) {
-      const unsigned id = frame.person_id.empty() ? 0u : frame.person_id.at<std::uint8_t>(y, x);
-      hidden = id != 0u && id != static_cast<unsigned>(person_index + 1);
-    } else {
-      hidden = d / cos_axis < distance - kOcclusionToleranceM;
-    }
+    const unsigned id = frame.person_id.empty() ? 0u : frame.person_id.at<std::uint8_t>(y, x);
+    hidden = id != 0u && id != static_cast<unsigned>(person_index + 1);
   }
   if (!hidden) return view;
   const bool self = !frame.person_id.empty() &&
