@@ -127,11 +127,11 @@ bool Deg(const json& value, const std::string& key, double* rad, std::string* er
   return true;
 }
 
-/// An object whose keys are among the n names; requires all n. Unknown names say which are
-/// allowed.
+/// An object whose keys are among the n names; requires all n unless require_all is false.
+/// Unknown names say which are allowed.
 template <typename NameOf, typename Read>
 bool AllNames(const json& value, const std::string& key, int n, NameOf name_of, const char* what,
-              Read read, std::string* error) {
+              Read read, std::string* error, bool require_all = true) {
   if (!value.is_object())
     return JsonFail(key, std::string("an object of the ") + what, value, error);
   for (const auto& item : value.items()) {
@@ -146,7 +146,7 @@ bool AllNames(const json& value, const std::string& key, int n, NameOf name_of, 
     }
     if (!read(item.value(), JsonKey(key, item.key()), index)) return false;
   }
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < n && require_all; ++i) {
     if (!value.contains(name_of(i))) {
       *error = key + ": missing \"" + name_of(i) + "\" (all " + std::to_string(n) + " " + what +
                " are required)";
@@ -425,24 +425,18 @@ bool PersonFromJson(const json& object, const std::string& prefix, common::Perso
   }
   if (object.contains("joints_px")) {
     // Any subset of the joints, by name; the others stay NaN (not given).
-    const json& value = object["joints_px"];
-    const std::string k = key("joints_px");
-    if (!value.is_object()) return JsonFail(k, "an object of H-anim joint names", value, error);
     std::array<Eigen::Vector2d, common::kNumJoints> joints;
     joints.fill(Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
-    for (const auto& item : value.items()) {
-      int index = -1;
-      for (int j = 0; j < common::kNumJoints && index < 0; ++j) {
-        if (item.key() == JointNameOf(j)) index = j;
-      }
-      if (index < 0) {
-        *error = JsonKey(k, item.key()) + ": unknown name (expected the H-anim joints: " +
-                 NameList(common::kNumJoints, JointNameOf) + ")";
-        return false;
-      }
-      double xy[2];
-      if (!JsonNumbers(item.value(), JsonKey(k, item.key()), 2, xy, error)) return false;
-      joints[index] = Eigen::Vector2d(xy[0], xy[1]);
+    if (!AllNames(
+            object["joints_px"], key("joints_px"), common::kNumJoints, JointNameOf, "H-anim joints",
+            [&](const json& v, const std::string& k, int j) {
+              double xy[2];
+              if (!JsonNumbers(v, k, 2, xy, error)) return false;
+              joints[j] = Eigen::Vector2d(xy[0], xy[1]);
+              return true;
+            },
+            error, /*require_all=*/false)) {
+      return false;
     }
     out->joints_px = joints;
   }
