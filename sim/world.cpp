@@ -404,6 +404,17 @@ std::unique_ptr<World> World::Create(const Scenario& scenario, const WorldOption
       *error = impl->Where(spec.line) + ": people[" + std::to_string(i) + "].body: " + e;
       return nullptr;
     }
+    // The parser checks these too; a Scenario built in code may not have been parsed.
+    if (spec.look.Any() && !spec.mesh_file.empty()) {
+      *error = impl->Where(spec.line) + ": people[" + std::to_string(i) +
+               "].look: a person with mesh_file has the mesh's own look";
+      return nullptr;
+    }
+    if (!spec.look.IsValid(&e)) {
+      *error = impl->Where(spec.line) + ": people[" + std::to_string(i) + "].look." + e;
+      return nullptr;
+    }
+    spec.look.ApplyTo(&chosen.look);
     Impl::Person person;
     if (spec.mesh_file.empty()) {
       AvatarBuildSummary summary;

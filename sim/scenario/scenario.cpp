@@ -126,6 +126,46 @@ void ParseBody(CheckedMap& person, PersonSpec* p) {
   m.Finish();
 }
 
+// An enumeration of `look:` by its names in the file; unset when the key is absent.
+template <typename E>
+void ParseLookChoice(CheckedMap& m, const char* key, const std::vector<std::pair<std::string, E>>& names,
+                     std::optional<E>* out) {
+  if (!m.Has(key)) return;
+  std::vector<std::string> choices;
+  for (const auto& [name, value] : names) choices.push_back(name);
+  const std::string typed = m.Choice(key, "", choices);
+  for (const auto& [name, value] : names) {
+    if (name == typed) *out = value;
+  }
+}
+
+// look: {skin_rgb: [r, g, b], sleeves: long, ...}: only the keys given are set.
+void ParseLook(CheckedMap& person, const std::string& ctx, LookSpec* look) {
+  YAML::Node n = person.Node("look");
+  if (!n) return;
+  CheckedMap m(n, person.File(), ctx + ".look");
+  const auto color = [&m](const char* key, std::optional<Eigen::Vector3f>* out) {
+    if (m.Has(key)) *out = Eigen::Vector3f(m.Vector(key, Eigen::Vector3d::Zero(), 3, 0, 1).cast<float>());
+  };
+  using A = AvatarAppearance;
+  color("skin_rgb", &look->skin_rgb);
+  color("shirt_rgb", &look->shirt_rgb);
+  color("shirt_rgb2", &look->shirt_rgb2);
+  ParseLookChoice<A::Pattern>(m, "shirt_pattern",
+                              {{"plain", A::Pattern::kPlain}, {"stripes", A::Pattern::kStripes},
+                               {"checks", A::Pattern::kChecks}, {"noise", A::Pattern::kNoise}},
+                              &look->shirt_pattern);
+  ParseLookChoice<A::Sleeves>(m, "sleeves", {{"short", A::Sleeves::kShort}, {"long", A::Sleeves::kLong}},
+                              &look->sleeves);
+  color("trousers_rgb", &look->trousers_rgb);
+  color("hair_rgb", &look->hair_rgb);
+  ParseLookChoice<A::Hair>(m, "hair",
+                           {{"none", A::Hair::kNone}, {"short", A::Hair::kShort}, {"long", A::Hair::kLong}},
+                           &look->hair);
+  color("shoe_rgb", &look->shoe_rgb);
+  m.Finish();
+}
+
 std::string JoinNames(const std::vector<std::string>& names) {
   std::string list;
   for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
@@ -354,6 +394,13 @@ void ParseRoot(const YAML::Node& root, const std::string& path, Scenario* s) {
       p.line = pm.Line();
       p.preset = pm.String("preset", "default");
       ParseBody(pm, &p);
+      // Checked before the mesh file is looked up: the conflict is the error either way.
+      if (pm.Has("look") && pm.Has("mesh_file")) {
+        throw ParseError(pm.Error(pm.Node("look"), "look",
+                                  "a person with mesh_file has the mesh's own look; give look: only "
+                                  "for a preset's generated body"));
+      }
+      ParseLook(pm, ctx, &p.look);
       if (pm.Has("mesh_file")) {
         p.mesh_file = ResolveDataFile(pm.String("mesh_file", ""), path,
                                       Where(path, pm.Node("mesh_file")) + ": " + ctx + ".mesh_file");
@@ -437,6 +484,39 @@ void ParseRoot(const YAML::Node& root, const std::string& path, Scenario* s) {
 }
 
 }  // namespace
+
+bool LookSpec::Any() const {
+  return skin_rgb || shirt_rgb || shirt_rgb2 || shirt_pattern || sleeves || trousers_rgb || hair_rgb ||
+         hair || shoe_rgb;
+}
+
+bool LookSpec::IsValid(std::string* why) const {
+  const std::pair<const char*, const std::optional<Eigen::Vector3f>*> colors[] = {
+      {"skin_rgb", &skin_rgb}, {"shirt_rgb", &shirt_rgb}, {"shirt_rgb2", &shirt_rgb2},
+      {"trousers_rgb", &trousers_rgb}, {"hair_rgb", &hair_rgb}, {"shoe_rgb", &shoe_rgb}};
+  for (const auto& [key, c] : colors) {
+    if (!*c) continue;
+    const Eigen::Array3f a = (*c)->array();
+    // Negated so that NaN fails too.
+    if (!((a >= 0.0f).all() && (a <= 1.0f).all())) {
+      *why = std::string(key) + ": expected sRGB components in [0, 1]";
+      return false;
+    }
+  }
+  return true;
+}
+
+void LookSpec::ApplyTo(AvatarAppearance* look) const {
+  if (skin_rgb) look->skin_rgb = *skin_rgb;
+  if (shirt_rgb) look->shirt_rgb = *shirt_rgb;
+  if (shirt_rgb2) look->shirt_rgb2 = *shirt_rgb2;
+  if (shirt_pattern) look->shirt_pattern = *shirt_pattern;
+  if (sleeves) look->sleeves = *sleeves;
+  if (trousers_rgb) look->trousers_rgb = *trousers_rgb;
+  if (hair_rgb) look->hair_rgb = *hair_rgb;
+  if (hair) look->hair = *hair;
+  if (shoe_rgb) look->shoe_rgb = *shoe_rgb;
+}
 
 std::vector<std::string> DetectorNames() {
   return {common::kKinectSkeletonName, common::kOpenPoseBody25Name};

@@ -17,6 +17,7 @@
 
 #include "algorithms/common/anthropometry.h"
 #include "algorithms/common/camera.h"
+#include "sim/avatar/avatar_preset.h"
 #include "sim/sensors/kinect_skeleton.h"
 #include "sim/sensors/openpose_body25.h"
 
@@ -40,6 +41,30 @@ struct MotionSpec {
   int line = 0;                      ///< line in the scenario file, for messages
 };
 
+/// A person's appearance over the preset's (`look:`): every field that is set replaces the
+/// preset's AvatarAppearance value, nullopt keeps it, so a scenario can dress a body in other
+/// skin tones, clothes and hair without a new preset. Colours are sRGB in [0, 1]. Only for
+/// generated bodies: a mesh_file brings its own look.
+struct LookSpec {
+  std::optional<Eigen::Vector3f> skin_rgb;
+  std::optional<Eigen::Vector3f> shirt_rgb;
+  std::optional<Eigen::Vector3f> shirt_rgb2;  ///< second colour of the pattern
+  std::optional<AvatarAppearance::Pattern> shirt_pattern;
+  std::optional<AvatarAppearance::Sleeves> sleeves;
+  std::optional<Eigen::Vector3f> trousers_rgb;
+  std::optional<Eigen::Vector3f> hair_rgb;
+  std::optional<AvatarAppearance::Hair> hair;
+  std::optional<Eigen::Vector3f> shoe_rgb;
+
+  /// Whether any field is set.
+  bool Any() const;
+  /// False, with the field and why, when a colour is outside [0, 1] (the parser checks it too;
+  /// a Scenario built in code may not have been parsed).
+  bool IsValid(std::string* why) const;
+  /// Replaces the fields that are set in `look`.
+  void ApplyTo(AvatarAppearance* look) const;
+};
+
 struct PersonSpec {
   std::string preset = "default";   ///< an avatar preset (`posebench list presets`)
   common::Anthropometry body;        ///< the preset's, with the file's overrides applied
@@ -48,6 +73,7 @@ struct PersonSpec {
   /// `posebench avatar`, or any rig assimp reads (FBX, DAE, glTF, ...) with H-anim, Mixamo or
   /// BVH-style bone names. Resolved like BVH paths; empty = generate from the preset.
   std::string mesh_file;
+  LookSpec look;                     ///< over the preset's appearance; unset with a mesh_file
   double start_x_m = 0.0;            ///< placement on the floor (world x, z) and heading
   double start_z_m = 0.0;
   double start_yaw_deg = 0.0;        ///< 0 = facing world +Z

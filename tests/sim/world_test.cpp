@@ -264,5 +264,59 @@ TEST(WorldTest, PersonFromAnExportedGltfRendersLikeThePreset) {
   EXPECT_GT(b.people[0].views[0].mask_pixels, 1000);
 }
 
+// look: skin_rgb recolours the face and nothing else: same silhouette, same trousers.
+TEST(WorldTest, ALookSkinColourChangesTheFacePixelsOnly) {
+  const std::string base = kScenario;
+  std::string dark = base;
+  dark.replace(dark.find("preset: default"), 15, "preset: default\n    look: {skin_rgb: [0.36, 0.23, 0.15]}");
+  std::string error;
+  auto preset = MakeWorld(base, GlBackend::kAuto, &error);
+  ASSERT_TRUE(preset) << error;
+  auto looked = MakeWorld(dark, GlBackend::kAuto, &error);
+  ASSERT_TRUE(looked) << error;
+  WorldFrame a, b;
+  preset->RenderFrame(0, &a);
+  looked->RenderFrame(0, &b);
+  const CameraFrame& ca = a.cameras[0];
+  const CameraFrame& cb = b.cameras[0];
+  EXPECT_EQ(cv::countNonZero(ca.exact.person_id != cb.exact.person_id), 0);
+  const cv::Rect face = a.people[0].views[0].face_box & cv::Rect(0, 0, ca.bgr.cols, ca.bgr.rows);
+  ASSERT_GT(face.area(), 0);
+  EXPECT_EQ(face, b.people[0].views[0].face_box);
+  // Mean colour of the head's pixels inside the true face box, and of the trousers' pixels.
+  const auto mean_where = [](const CameraFrame& c, const cv::Rect& box, common::Segment part) {
+    const cv::Mat mask = (c.exact.part_id(box) == Index(part)) & (c.exact.person_id(box) == 1);
+    return std::make_pair(cv::mean(c.bgr(box), mask), cv::countNonZero(mask));
+  };
+  const auto [face_a, face_n] = mean_where(ca, face, common::Segment::kHead);
+  const auto [face_b, face_nb] = mean_where(cb, face, common::Segment::kHead);
+  ASSERT_GT(face_n, 20);
+  EXPECT_EQ(face_n, face_nb);
+  // BGR: every channel darker, red most (0.87 -> 0.36 in sRGB is ~130 levels before shading).
+  for (int ch = 0; ch < 3; ++ch) EXPECT_LT(face_b[ch], face_a[ch] - 15.0) << "channel " << ch;
+  EXPECT_LT(face_b[2], face_a[2] - 50.0);
+  const cv::Rect all(0, 0, ca.bgr.cols, ca.bgr.rows);
+  const auto [legs_a, legs_n] = mean_where(ca, all, common::Segment::kPelvis);
+  const auto [legs_b, legs_nb] = mean_where(cb, all, common::Segment::kPelvis);
+  ASSERT_GT(legs_n, 100);
+  for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(legs_b[ch], legs_a[ch], 0.5) << "channel " << ch;
+}
+
+// A Scenario built in code is checked like a parsed one.
+TEST(WorldTest, ALookOnAMeshFilePersonIsAnErrorInCodeToo) {
+  Scenario s;
+  std::string error;
+  ASSERT_TRUE(ParseScenario(kScenario, "world_test.yaml", &s, &error)) << error;
+  s.people[0].mesh_file = "avatar.glb";
+  s.people[0].look.hair = AvatarAppearance::Hair::kNone;
+  EXPECT_FALSE(World::Create(s, WorldOptions{}, &error));
+  EXPECT_NE(error.find("world_test.yaml:8: people[0].look:"), std::string::npos) << error;
+  s.people[0].mesh_file.clear();
+  s.people[0].look.skin_rgb = Eigen::Vector3f(0.5f, 2.0f, 0.5f);
+  EXPECT_FALSE(World::Create(s, WorldOptions{}, &error));
+  EXPECT_NE(error.find("people[0].look.skin_rgb: expected sRGB components in [0, 1]"), std::string::npos)
+      << error;
+}
+
 }  // namespace
 }  // namespace posebench::sim

@@ -87,6 +87,95 @@ TEST(ScenarioTest, OutOfRangeAndWrongTypesAreNamed) {
       << fish;
 }
 
+TEST(ScenarioTest, ALookReplacesOnlyTheGivenFieldsOfThePresetsAppearance) {
+  const std::string yaml = R"(
+people:
+  - preset: male_p50
+    look:
+      skin_rgb: [0.66, 0.48, 0.34]
+      shirt_rgb: [0.8, 0.1, 0.1]
+      shirt_rgb2: [0.9, 0.9, 0.9]
+      shirt_pattern: checks
+      sleeves: long
+      trousers_rgb: [0.1, 0.1, 0.1]
+      hair_rgb: [0.5, 0.4, 0.3]
+      hair: none
+      shoe_rgb: [1, 1, 1]
+  - preset: female_p50
+    look: {sleeves: long}
+  - preset: female_p05
+)";
+  Scenario s;
+  std::string error;
+  ASSERT_TRUE(ParseScenario(yaml, "test.yaml", &s, &error)) << error;
+  ASSERT_EQ(s.people.size(), 3u);
+  const LookSpec& full = s.people[0].look;
+  ASSERT_TRUE(full.skin_rgb && full.shoe_rgb && full.hair && full.shirt_pattern);
+  EXPECT_EQ(*full.skin_rgb, Eigen::Vector3f(0.66f, 0.48f, 0.34f));
+  EXPECT_EQ(*full.shirt_pattern, AvatarAppearance::Pattern::kChecks);
+  EXPECT_EQ(*full.hair, AvatarAppearance::Hair::kNone);
+  AvatarAppearance a;
+  full.ApplyTo(&a);
+  EXPECT_EQ(a.sleeves, AvatarAppearance::Sleeves::kLong);
+  EXPECT_EQ(a.trousers_rgb, Eigen::Vector3f(0.1f, 0.1f, 0.1f));
+  EXPECT_EQ(a.hair_rgb, Eigen::Vector3f(0.5f, 0.4f, 0.3f));
+  // One key: the rest stays the preset's.
+  const LookSpec& sleeves = s.people[1].look;
+  EXPECT_TRUE(sleeves.Any());
+  EXPECT_FALSE(sleeves.skin_rgb || sleeves.hair || sleeves.shirt_pattern);
+  const AvatarAppearance preset;
+  AvatarAppearance b = preset;
+  sleeves.ApplyTo(&b);
+  EXPECT_EQ(b.sleeves, AvatarAppearance::Sleeves::kLong);
+  EXPECT_EQ(b.skin_rgb, preset.skin_rgb);
+  EXPECT_EQ(b.shirt_pattern, preset.shirt_pattern);
+  EXPECT_FALSE(s.people[2].look.Any());
+  std::string why;
+  EXPECT_TRUE(full.IsValid(&why)) << why;
+}
+
+TEST(ScenarioTest, BadLookValuesNameFileLineAndKey) {
+  const std::string head = "people:\n  - preset: default\n    look:\n";
+  const std::string pattern = ParseError(head + "      shirt_pattern: zigzag\n");
+  EXPECT_NE(pattern.find("test.yaml:4: people[0].look.shirt_pattern: expected one of plain, stripes, "
+                         "checks, noise, got 'zigzag'"),
+            std::string::npos)
+      << pattern;
+  const std::string hair = ParseError(head + "      hair: bald\n");
+  EXPECT_NE(hair.find("test.yaml:4: people[0].look.hair: expected one of none, short, long"),
+            std::string::npos)
+      << hair;
+  const std::string range = ParseError(head + "      skin_rgb: [0.5, 1.2, 0.3]\n");
+  EXPECT_NE(range.find("test.yaml:4: people[0].look.skin_rgb[1]: expected a value in [0, 1], got 1.2"),
+            std::string::npos)
+      << range;
+  const std::string two = ParseError(head + "      shirt_rgb: [0.5, 0.3]\n");
+  EXPECT_NE(two.find("test.yaml:4: people[0].look.shirt_rgb: expected a list of 3 numbers"),
+            std::string::npos)
+      << two;
+  const std::string word = ParseError(head + "      shoe_rgb: black\n");
+  EXPECT_NE(word.find("people[0].look.shoe_rgb: expected a list of 3 numbers"), std::string::npos)
+      << word;
+  const std::string type = ParseError(head + "      sleeves: [long]\n");
+  EXPECT_NE(type.find("test.yaml:4: people[0].look.sleeves: expected a string"), std::string::npos)
+      << type;
+  const std::string unknown = ParseError(head + "      skin_rgb: [0.5, 0.4, 0.3]\n      eye_rgb: [0, 0, 1]\n");
+  EXPECT_NE(unknown.find("test.yaml:5: people[0].look: unknown key 'eye_rgb'"), std::string::npos)
+      << unknown;
+  EXPECT_NE(unknown.find("skin_rgb"), std::string::npos) << unknown;
+  const std::string mapping = ParseError(head + "      - skin_rgb\n");
+  EXPECT_NE(mapping.find("people[0].look must be a mapping"), std::string::npos) << mapping;
+}
+
+TEST(ScenarioTest, ALookOnAMeshFilePersonIsAnError) {
+  // The mesh brings its own look; the conflict is named even before the file is looked up.
+  const std::string e = ParseError(
+      "people:\n  - preset: default\n    mesh_file: avatar.glb\n    look: {hair: none}\n");
+  EXPECT_NE(e.find("test.yaml:4: people[0].look: a person with mesh_file has the mesh's own look"),
+            std::string::npos)
+      << e;
+}
+
 TEST(ScenarioTest, MissingBvhFileNamesTheFileAndWhereItLooked) {
   const std::string e = ParseError("people:\n  - motion: [{bvh: no_such_file.bvh}]\n");
   EXPECT_NE(e.find("no_such_file.bvh"), std::string::npos) << e;
