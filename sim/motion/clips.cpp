@@ -1,6 +1,7 @@
 #include "sim/motion/clips.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <sstream>
@@ -477,6 +478,80 @@ std::unique_ptr<Motion> Wave(const ClipContext& c) {
   });
 }
 
+// One arm's DOF: shoulder flexion, abduction, rotation, elbow flexion.
+std::array<Dof, 4> ArmDofs(bool left) {
+  if (left) return {Dof::kLShoulderFlexion, Dof::kLShoulderAbduction, Dof::kLShoulderRotation, Dof::kLElbowFlexion};
+  return {Dof::kRShoulderFlexion, Dof::kRShoulderAbduction, Dof::kRShoulderRotation, Dof::kRElbowFlexion};
+}
+
+// The arm angles (ArmDofs order) that put the wrist of pose at wrist_target (world), with the
+// elbow drawn towards elbow_hint (the arm's one free swivel): damped Gauss-Newton on a
+// numerical Jacobian from the guess q, every angle kept 2 deg inside its limits. Solved once
+// per clip, when it is built.
+std::array<double, 4> ReachWrist(const SkeletonModel& model, const BodyPose& pose, bool left,
+                                 const Eigen::Vector3d& wrist_target, const Eigen::Vector3d& elbow_hint,
+                                 std::array<double, 4> q) {
+  const std::array<Dof, 4> dofs = ArmDofs(left);
+  const Joint wrist = left ? Joint::kLWrist : Joint::kRWrist;
+  const Joint elbow = left ? Joint::kLElbow : Joint::kRElbow;
+  constexpr double kElbowWeight = 0.3, kMargin = DegToRad(2);
+  using Vec6 = Eigen::Matrix<double, 6, 1>;
+  auto residual = [&](const std::array<double, 4>& a) {
+    BodyPose p = pose;
+    for (int i = 0; i < 4; ++i) p[dofs[i]] = a[i];
+    const common::SkeletonState s = common::ForwardKinematics(model, p);
+    Vec6 r;
+    r << s.Position(wrist) - wrist_target, kElbowWeight * (s.Position(elbow) - elbow_hint);
+    return r;
+  };
+  for (int it = 0; it < 60; ++it) {
+    const Vec6 r = residual(q);
+    Eigen::Matrix<double, 6, 4> J;
+    for (int i = 0; i < 4; ++i) {
+      std::array<double, 4> qh = q;
+      qh[i] += 1e-6;
+      J.col(i) = (residual(qh) - r) / 1e-6;
+    }
+    const Eigen::Matrix4d A = J.transpose() * J + 1e-4 * Eigen::Matrix4d::Identity();
+    const Eigen::Vector4d dq = A.ldlt().solve(-J.transpose() * r);
+    for (int i = 0; i < 4; ++i) {
+      const common::DofInfo& info = common::GetDofInfo(dofs[i]);
+      q[i] = std::clamp(q[i] + std::clamp(dq[i], -0.3, 0.3), info.min_rad + kMargin, info.max_rad - kMargin);
+    }
+  }
+  return q;
+}
+
+std::unique_ptr<Motion> HandToFace(const ClipContext& c) {
+  const Track env = c.UpHoldDown(0.8, c.HoldOr(1.0), 0.2);
+  const bool left = c.left;
+  const double sx = left ? 1.0 : -1.0;  // the hand's side: +X is the person's left
+  const double H = c.height;
+  // Targets in the base pose (the body frame: +X left, +Y up, +Z forward). The wrist just below
+  // the skull base (mouth height), 0.11 H in front of it (clear of the nose, 0.08 H) and a little
+  // to the hand's side, so the hand (0.108 H, continuing the forearm upwards) covers mouth, nose
+  // and eyes; the elbow below it and out to the side, the forearm nearly vertical.
+  const common::SkeletonState s0 = common::ForwardKinematics(c.model, c.base);
+  const Eigen::Vector3d skull = s0.Position(Joint::kSkullbase);
+  const Eigen::Vector3d shoulder = s0.Position(left ? Joint::kLShoulder : Joint::kRShoulder);
+  const Eigen::Vector3d wrist_target = skull + Eigen::Vector3d(sx * 0.012 * H, -0.012 * H, 0.11 * H);
+  const Eigen::Vector3d elbow_hint(0.6 * shoulder.x(), wrist_target.y() - 0.9 * c.l.forearm_m,
+                                   wrist_target.z() + 0.02 * H);
+  const std::array<double, 4> q =
+      ReachWrist(c.model, c.base, left, wrist_target, elbow_hint,
+                 {DegToRad(60), DegToRad(-10), DegToRad(30), DegToRad(130)});
+  const std::array<Dof, 4> dofs = ArmDofs(left);
+  std::array<double, 4> delta{};
+  for (int i = 0; i < 4; ++i) delta[i] = q[i] - c.base[dofs[i]];
+  return c.Standing(c.DurationOr(env.End()), env, [=](double, double e, BodyPose* p) {
+    // The elbow bends ahead of the shoulder so the hand comes up in front of the body.
+    const double e_elbow = std::min(1.0, 1.25 * e);
+    for (int i = 0; i < 3; ++i) (*p)[dofs[i]] += e * delta[i];
+    (*p)[dofs[3]] += e_elbow * delta[3];
+    (*p)[Dof::kSkullbaseFlexion] -= e * DegToRad(6);  // the head tips back a little, drinking
+  });
+}
+
 std::unique_ptr<Motion> TurnTorso(const ClipContext& c) {
   const double a = DegToRad(c.params.angle_deg != 0 ? c.params.angle_deg : 90.0);
   if (!(a > 0 && a <= DegToRad(110))) {
@@ -716,6 +791,7 @@ constexpr ClipEntry kClips[] = {
     {"raise_both_hands", [](const ClipContext& c) { return RaiseHands(c, true); }},
     {"point_sideways", PointSideways},
     {"wave", Wave},
+    {"hand_to_face", HandToFace},
     {"turn_torso", TurnTorso},
     {"bend_forward", BendForward},
     {"stretch", Stretch},

@@ -7,6 +7,12 @@
 //   raise_both_hands  both arms, as raise_hand; 4 s.
 //   point_sideways    one arm (side) abducted to angle_deg (default 90), elbow straight; 4 s.
 //   wave              one arm (side) up with the forearm vertical, waving at 1.5 Hz; 4 s.
+//   hand_to_face      one hand (side) to the face, as if drinking from a glass or scratching the
+//                     nose: the wrist comes up 0.11 H in front of the skull base at about its
+//                     height (arm angles fitted to the body when the clip is built), the hand
+//                     pointing up over mouth, nose and eyes, so that in a frontal image the
+//                     hand's skin merges with the face's; the head tips back 6 deg; held hold_s
+//                     (1 s), lowered; 3 s.
 //   turn_torso        torso yaw relative to the feet 0 -> +angle_deg -> 0 -> -angle_deg -> 0
 //                     (default 90), holding hold_s (1 s) at each extreme; 8 s. The turn is
 //                     shared: vl5 and vc7 twist take 40 % of the angle each (36 deg at 90, under
@@ -80,7 +86,8 @@ struct ClipParams {
   std::vector<Eigen::Vector2d> path_xz_m;  ///< follow_path: the polyline on the floor
   std::string side = "";       ///< "" = the clip's default ("right"; head_turn "both")
   int repeats = 1;             ///< how many times the clip's action repeats (raise_hand, wave,
-                               ///< turn_torso, bend_forward, stretch, walk_rectangle laps)
+                               ///< hand_to_face, turn_torso, bend_forward, stretch,
+                               ///< walk_rectangle laps)
   double distance_m = 0.0;     ///< walk_line 4 m, enter_view / leave_view 3 m (0 = default)
   Eigen::Vector2d size_m = Eigen::Vector2d(2.0, 3.0);  ///< walk_rectangle: x by z
   double hold_s = -1.0;        ///< holds (< 0 = the clip's default)

@@ -107,7 +107,7 @@ TEST(ClipsTest, StandingAndWalkingFeetOnTheFloor) {
   const auto model = common::MakeSkeleton(Lengths175());
   for (const char* name : {"stand", "raise_hand", "wave", "turn_torso", "bend_forward", "stretch",
                            "walk_line", "walk_rectangle", "turn_in_place", "head_turn", "enter_view",
-                           "leave_view", "point_sideways", "raise_both_hands"}) {
+                           "leave_view", "point_sideways", "raise_both_hands", "hand_to_face"}) {
     auto m = Clip(name);
     for (double t = 0; t <= m->DurationS(); t += kFrame) {
       const auto s = common::ForwardKinematics(model, m->Sample(t));
@@ -330,6 +330,50 @@ TEST(ClipsTest, RaiseHandPutsTheHandAboveTheHead) {
   }
   const auto s = common::ForwardKinematics(model, Clip("wave")->Sample(2.0));
   EXPECT_GT(s.Position(Joint::kRWrist).y(), s.Position(Joint::kRElbow).y() + 0.15);  // forearm up
+}
+
+TEST(ClipsTest, HandToFacePutsTheWristInFrontOfTheFaceAndLowersIt) {
+  // Short, median and tall bodies, both sides: at the middle of the hold (0.2 s pause, 0.8 s up,
+  // 1 s hold) the wrist is at about the skull base's height, well in front of it along the
+  // body's forward axis (in front of the face, not in it) and near the face's midline, with the
+  // hand pointing up over the face; before and after, the arm hangs.
+  for (double height : {1.52, 1.75, 1.90}) {
+    common::Anthropometry a;
+    a.height_m = height;
+    const auto model = common::MakeSkeleton(a.Lengths());
+    for (const char* side : {"left", "right"}) {
+      ClipParams p;
+      p.name = "hand_to_face";
+      p.side = side;
+      std::string error;
+      auto m = MakeClip(p, a.Lengths(), &error);
+      ASSERT_TRUE(m) << error;
+      EXPECT_NEAR(m->DurationS(), 3.0, 1e-9);
+      const bool left = std::string(side) == "left";
+      const Joint wrist = left ? Joint::kLWrist : Joint::kRWrist;
+      const EndSite tip = left ? EndSite::kLHandTip : EndSite::kRHandTip;
+      const auto s = common::ForwardKinematics(model, m->Sample(1.5));
+      const Eigen::Isometry3d& torso = s.T_world_joint[Index(Joint::kVc7)];
+      const Eigen::Vector3d forward = torso.linear() * Eigen::Vector3d::UnitZ();
+      const Eigen::Vector3d leftward = torso.linear() * Eigen::Vector3d::UnitX();
+      const Eigen::Vector3d d = s.Position(wrist) - s.Position(Joint::kSkullbase);
+      const std::string where = std::string(side) + " H=" + std::to_string(height);
+      EXPECT_NEAR(d.y(), 0.0, 0.04 * height) << where;
+      EXPECT_GT(d.dot(forward), 0.08 * height) << where;   // the nose tip is ~0.08 H in front
+      EXPECT_LT(d.dot(forward), 0.16 * height) << where;   // at the face, not at arm's length
+      EXPECT_LT(std::abs(d.dot(leftward)), 0.04 * height) << where;
+      EXPECT_GT(s.end_site_world_m[Index(tip)].y(), s.Position(wrist).y() + 0.05 * height) << where;
+      const Eigen::Vector3d dt = s.end_site_world_m[Index(tip)] - s.Position(Joint::kSkullbase);
+      EXPECT_GT(dt.dot(forward), 0.06 * height) << where;  // the hand tip stays out of the head
+      // The other hand hangs; the hand is down again at the start and the end.
+      const Joint other = left ? Joint::kRWrist : Joint::kLWrist;
+      EXPECT_LT(s.Position(other).y(), s.Position(Joint::kHumanoidRoot).y()) << where;
+      for (double t : {0.0, m->DurationS()}) {
+        const auto r = common::ForwardKinematics(model, m->Sample(t));
+        EXPECT_LT(r.Position(wrist).y(), r.Position(Joint::kHumanoidRoot).y()) << where << " t=" << t;
+      }
+    }
+  }
 }
 
 TEST(ClipsTest, EnterViewEndsAtOriginFacingZAndLeaveViewWalksOut) {
