@@ -6,6 +6,11 @@ target_link_libraries(posebench_bench PUBLIC posebench_sim posebench_common pose
 add_executable(posebench main.cpp)
 target_link_libraries(posebench PRIVATE posebench_bench)
 
+# Offline training tools: their output is committed (each says the command that made it).
+# posebench_skin_prior: paper 002's skin prior, algorithms/skin_tracker/skin_prior_table.inc.
+add_executable(posebench_skin_prior tools/skin_prior.cpp)
+target_link_libraries(posebench_skin_prior PRIVATE posebench_sim)
+
 if(POSEBENCH_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   file(GLOB POSEBENCH_MICRO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/micro/*.cpp)

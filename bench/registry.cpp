@@ -6,6 +6,7 @@
 #include "algorithms/floor_centroid/floor_centroid.h"
 #include "algorithms/kinect_skeleton/kinect_skeleton.h"
 #include "algorithms/openpose_body25/openpose_body25.h"
+#include "algorithms/skin_tracker/skin_tracker.h"
 #include "algorithms/torso_pca/torso_pca.h"
 
 namespace posebench::bench {
@@ -18,6 +19,7 @@ std::vector<EstimatorInfo> BuiltInEstimators() {
       MakeEstimatorInfo<floor_centroid::FloorCentroidEstimator>(),
       MakeEstimatorInfo<kinect_skeleton::KinectSkeletonEstimator>(),
       MakeEstimatorInfo<openpose_body25::OpenPoseBody25Estimator>(),
+      MakeEstimatorInfo<skin_tracker::SkinTrackerEstimator>(),
       MakeEstimatorInfo<torso_pca::TorsoPcaEstimator>(),
   };
 }

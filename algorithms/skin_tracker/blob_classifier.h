@@ -1,0 +1,92 @@
+// Paper 002's incremental hand / face classifier (section II-C, after Baltzakis et al.): for
+// every blob track a belief over {face, left hand, right hand} (the person's own left), kept
+// and improved frame by frame from "the previous belief state and the likelihood of the
+// currently observed feature set". The features are those the paper names: the blob's shape
+// (the elongation of its ellipse), its orientation (the major axis' tilt from the image
+// vertical), its motion (speed in blob diameters per second relative to the other blobs of
+// its body, from the tracks' Kalman velocities) and its location relative to other blobs (a
+// face is the highest skin blob of its body, so a blob well below a more face-like one within
+// reach is likely a hand; a hand lies on the side of its face that the person's own side is on, which for a
+// person facing the camera is the image's other side).
+//
+// Each feature's likelihood under each class is a fixed density (the parameters below, each
+// with its reason); a frame's likelihoods are tempered (likelihood_weight) so that one odd
+// frame, a hand held still before the face, cannot flip a belief built over many, and the
+// belief is mixed with a floor so that it can still change when the evidence does.
+#pragma once
+
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "algorithms/common/estimate.h"
+#include "algorithms/skin_tracker/blob_tracker.h"
+
+#include "algorithms/common/option_fields.h"
+
+namespace posebench::skin_tracker {
+
+using Belief = std::array<double, common::kNumBlobClasses>;  ///< face, left hand, right hand
+
+struct BlobClassifierOptions {
+  /// Exponent on a frame's likelihoods (0..1]: 0.3 needs several consistent frames to turn a
+  /// belief around.
+  double likelihood_weight = 0.3;
+  /// Each frame the belief is mixed with the uniform one at this weight, so no class becomes
+  /// impossible.
+  double belief_floor = 0.01;
+  /// Face elongation (sqrt of the ellipse's axis ratio): a head with its neck, about 1.35.
+  double face_elongation = 1.35;
+  double face_elongation_sigma = 0.3;
+  /// Face tilt from vertical, degrees (a head is upright within about 15 deg).
+  double face_tilt_sigma_deg = 15.0;
+  /// Mean speed relative to the other blobs within reach (its body), blob diameters per second:
+  /// faces move little, hands a lot when they move (they rest half the time, as still as a
+  /// face).
+  double face_mean_speed = 0.4;
+  double hand_mean_speed = 1.5;
+  /// Probability that no other skin blob at least as face-like lies above the blob within
+  /// reach: nearly always for a face; for a hand only when it is raised over the head or its
+  /// person's face is unseen.
+  double face_top_probability = 0.99;
+  double hand_top_probability = 0.3;
+  /// "Above" means higher by at least this many diameters of the higher blob: a hand hangs or
+  /// gestures more than a face (with neck) height below its face, while the face of someone
+  /// beside, taller or further back, is less than that higher.
+  double above_gap_diameters = 1.2;
+  /// Horizontal reach of "above", in diameters of the higher blob: a hand lies within about
+  /// two and a half face (with neck) widths of its own face.
+  double reach_diameters = 2.5;
+  /// Left / right: a hand's horizontal offset from its face, in face diameters, at which the
+  /// side likelihood is 73 % (a logistic of offset / side_scale).
+  double side_scale_diameters = 0.5;
+  /// How far a hand may be from its face, in face diameters (an arm is about 3.5 face heights).
+  double hand_face_max_diameters = 6.0;
+  bool IsValid(std::string* error) const;
+  std::vector<common::OptionField> Fields();
+};
+
+/// Not thread-safe. Beliefs are keyed by track id.
+class BlobClassifier {
+ public:
+  explicit BlobClassifier(const BlobClassifierOptions& options = {});
+  void Reset();
+  /// One frame: updates the belief of every seen track and forgets ended tracks.
+  void Update(const std::vector<BlobTrack>& tracks);
+  /// The belief of a track (uniform for an unknown id).
+  Belief BeliefOf(int track_id) const;
+  common::BlobClass ClassOf(int track_id) const;
+  /// The index (into tracks) of the face track a hand track belongs to, or -1: the nearest
+  /// track classified as a face within hand_face_max_diameters, as of the last Update.
+  int FaceOf(const std::vector<BlobTrack>& tracks, std::size_t hand_index) const;
+
+ private:
+  BlobClassifierOptions options_;
+  std::map<int, Belief> beliefs_;  ///< ordered: iteration is deterministic
+};
+
+/// A blob's diameter, pixels: that of the disc of its area (at least 1).
+double Diameter(const BlobTrack& track);
+
+}  // namespace posebench::skin_tracker
