@@ -190,7 +190,9 @@ bool RunSequence(FrameSource& source, const std::vector<EstimatorSpec>& specs,
     r.options = e->OptionValues();
     r.needs = e->Needs();
     r.gives = e->Gives();
-    r.scorer = std::make_unique<SequenceScorer>(r.gives, options.scoring);
+    ScoringOptions scoring = options.scoring;
+    scoring.fps = result.fps;
+    r.scorer = std::make_unique<SequenceScorer>(r.gives, scoring);
     r.frame_ms.reserve(static_cast<std::size_t>(result.frames));
     result.estimators.push_back(std::move(r));
     e->Reset(background);

@@ -35,6 +35,10 @@ bool ScoringOptions::IsValid(std::string* error) const {
     *error = "image_gate_fraction: expected a value > 0";
     return false;
   }
+  if (!(fps > 0.0)) {
+    *error = "fps: expected a value > 0";
+    return false;
+  }
   return true;
 }
 
@@ -431,6 +435,24 @@ std::vector<Figure> SequenceScorer::Summary() const {
     out.push_back({"blobs.precision_percent", s.precision_percent, "%", false});
     out.push_back({"blobs.classification_accuracy_percent", s.classification_accuracy_percent, "%", false});
     out.push_back({"blobs.identity_switches", static_cast<double>(s.identity_switches), "switches", true});
+    // Per class: the face figure is the rate "for faces where a face is visible".
+    for (int c = 0; c < common::kNumBlobClasses; ++c) {
+      out.push_back({std::string("blobs.") + common::BlobClassName(static_cast<common::BlobClass>(c)) +
+                         "_detection_rate_percent",
+                     s.detection_rate_per_class_percent[static_cast<std::size_t>(c)], "%", false});
+    }
+    // Person-minutes: each frame counts, for every person with a true blob in it, one frame
+    // period.
+    double person_frames = 0.0;
+    for (const Frame& f : frames_) {
+      std::vector<int> people;
+      for (const metrics::TrueBlob& b : f.blobs_truth) people.push_back(b.id / common::kNumBlobClasses);
+      std::sort(people.begin(), people.end());
+      person_frames += static_cast<double>(std::unique(people.begin(), people.end()) - people.begin());
+    }
+    const double person_minutes = person_frames / options_.fps / 60.0;
+    out.push_back({"blobs.identity_switches_per_person_minute",
+                   person_minutes > 0.0 ? s.identity_switches / person_minutes : metrics::kNaN, "switches/min", true});
   }
   return out;
 }

@@ -82,6 +82,10 @@ struct ScoringOptions {
   /// (as the gate): 0.05 of a 1.75 m person is about 9 cm, half a head's height, the scale of
   /// PCKh@0.5 (Andriluka et al. 2014, MPII). Dimensionless.
   double image_pck_fraction = 0.05;
+  /// The sequence's frame rate, frames per second: per-minute figures (blob identity switches
+  /// per person and minute, paper 002's "at most one per person per minute"). The runner sets
+  /// it from the sequence.
+  double fps = 15.0;
   bool IsValid(std::string* error) const;
 };
 
