@@ -39,7 +39,9 @@ bool BlobTrackerOptions::IsValid(std::string* error) const {
   if (!(initial_speed_sigma_px_s >= 0.0)) return fail("initial_speed_sigma_px_s must be >= 0");
   if (min_new_track_px < 1 || min_support_px < 1) return fail("min_new_track_px and min_support_px must be >= 1");
   if (!(max_coast_s >= 0.0)) return fail("max_coast_s must be >= 0");
-  if (!(reacquire_gate_sigma >= 0.0)) return fail("reacquire_gate_sigma must be >= 0");
+  if (!(reacquire_gate_sigma >= 0.0) || !(attach_gate_sigma >= 0.0)) {
+    return fail("reacquire_gate_sigma and attach_gate_sigma must be >= 0");
+  }
   if (!(merge_after_s >= 0.0) || !(merge_max_relative_speed >= 0.0)) {
     return fail("merge_after_s and merge_max_relative_speed must be >= 0");
   }
@@ -258,7 +260,7 @@ void BlobTracker::UpdateTrack(BlobTrack* t, double time_s) {
   t->last_seen_s = time_s;
 }
 
-void BlobTracker::MergeTogetherTracks(double time_s) {
+void BlobTracker::MergeTogether(double time_s, const std::function<bool(const BlobTrack&, const BlobTrack&)>& keep_apart) {
   std::vector<bool> absorbed(tracks_.size(), false);
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
     BlobTrack& t = tracks_[i];
@@ -287,6 +289,7 @@ void BlobTracker::MergeTogetherTracks(double time_s) {
       continue;
     }
     if (time_s - t.merge_since_s < options_.merge_after_s) continue;
+    if (keep_apart && keep_apart(t, p)) continue;
     // The older track (the smaller id) absorbs the younger.
     BlobTrack& keep = t.id < p.id ? t : p;
     BlobTrack& gone = t.id < p.id ? p : t;
@@ -296,9 +299,11 @@ void BlobTracker::MergeTogetherTracks(double time_s) {
     Resample(options_.hypotheses_per_track, &keep);
     keep.merge_partner_id = 0;
     gone.pixels.clear();
-    gone.last_seen_s = -std::numeric_limits<double>::infinity();  // erased below
     absorbed[static_cast<std::size_t>(&gone - tracks_.data())] = true;
   }
+  std::size_t k = 0;
+  tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(), [&](const BlobTrack&) { return absorbed[k++]; }),
+                tracks_.end());
 }
 
 BlobTrack BlobTracker::NewTrack(const std::vector<cv::Point>& pixels, int blob, double time_s) {
@@ -371,23 +376,26 @@ void BlobTracker::Track(double time_s, const SkinBlobs& blobs) {
       // Before it starts a track: a track no blob supports this frame (it moved faster than
       // its prediction, or reappears from behind something) whose predicted ellipse, widened
       // by its uncertainty, holds the blob's centre takes it whole.
+      // And a blob inside a track's own ellipse is a piece of that object that came loose
+      // (a cheek apart from the chin for a frame, a collar's edge), not a new object.
       int nearest = -1;
-      double nearest_m = options_.reacquire_gate_sigma * options_.reacquire_gate_sigma;
+      double nearest_m = std::numeric_limits<double>::infinity();
       for (std::size_t t = 0; t < num_tracks; ++t) {
-        if (!tracks_[t].pixels.empty() || tracks_[t].blob >= 0) continue;
         const BlobTrack& tr = tracks_[t];
+        const bool unsupported = tr.pixels.empty() && tr.blob < 0;
+        const double gate_sigma = unsupported ? options_.reacquire_gate_sigma : options_.attach_gate_sigma;
         const Eigen::Matrix2d gate = tr.shape_cov_px2 + tr.covariance.topLeftCorner<2, 2>();
         const Eigen::Vector2d d = blob.centroid_px - tr.Centre();
         const double m = d.dot(gate.inverse() * d);
-        if (m < nearest_m) {
+        if (m < gate_sigma * gate_sigma && m < nearest_m) {
           nearest_m = m;
           nearest = static_cast<int>(t);
         }
       }
       if (nearest >= 0) {
         BlobTrack& tr = tracks_[static_cast<std::size_t>(nearest)];
-        tr.pixels.assign(blobs.pixels.begin() + blob.first, blobs.pixels.begin() + blob.first + blob.area_px);
-        tr.blob = static_cast<int>(b);
+        tr.pixels.insert(tr.pixels.end(), blobs.pixels.begin() + blob.first, blobs.pixels.begin() + blob.first + blob.area_px);
+        if (tr.blob < 0) tr.blob = static_cast<int>(b);
         continue;
       }
       unowned.assign(blobs.pixels.begin() + blob.first, blobs.pixels.begin() + blob.first + blob.area_px);
@@ -432,7 +440,6 @@ void BlobTracker::Track(double time_s, const SkinBlobs& blobs) {
       t.shares_blob = false;
     }
   }
-  MergeTogetherTracks(time_s);
   tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
                                [&](const BlobTrack& t) { return time_s - t.last_seen_s > options_.max_coast_s; }),
                 tracks_.end());
@@ -465,6 +472,7 @@ std::vector<common::OptionField> BlobTrackerOptions::Fields() {
       {"min_support_px", "px", "fewest pixels for a track to count as seen", &min_support_px},
       {"max_coast_s", "s", "how long a track without pixels is kept", &max_coast_s},
       {"reacquire_gate_sigma", "sigma", "an unsupported track takes a blob whose centre is this close", &reacquire_gate_sigma},
+      {"attach_gate_sigma", "sigma", "a track takes a loose blob whose centre is this deep in its ellipse", &attach_gate_sigma},
       {"merge_after_s", "s", "tracks sharing a blob and moving together this long become one", &merge_after_s},
       {"merge_max_relative_speed", "diameters/s", "\"moving together\": relative speed below this", &merge_max_relative_speed},
   };

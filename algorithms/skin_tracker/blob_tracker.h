@@ -17,8 +17,8 @@
 // unchanged. A blob's owners are the tracks it is
 // the main blob of (where they own most) and those that own most of it (a piece of their object
 // broken off); its pixels that reach no owner go to the nearest owner; a blob no track reaches goes to a
-// track that has no pixels this frame if the blob lies within its predicted ellipse, or else
-// starts a new track. Two tracks that share a blob and move together for merge_after_s are
+// track that has no pixels this frame if the blob lies within its predicted ellipse (or to a
+// seen track deep inside whose ellipse it lies: a piece come loose), or else starts a new track. Two tracks that share a blob and move together for merge_after_s are
 // one object that broke in two: the younger is absorbed. A track without pixels coasts on its prediction for up to
 // max_coast_s, then ends.
 //
@@ -26,6 +26,7 @@
 // times seconds, from the caller (Track's time_s), so tests are exact.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -87,7 +88,7 @@ struct BlobTrackerOptions {
   /// Fewest pixels that start a track: a hand at 4 m from a Kinect is about 250.
   int min_new_track_px = 120;
   /// Fewest pixels for a track to count as seen in a frame (fewer: it coasts).
-  int min_support_px = 10;
+  int min_support_px = 30;
   /// How long a track without pixels is kept on its prediction, seconds.
   double max_coast_s = 0.6;
   /// A blob no track's density reaches goes, whole, to a track that has no pixels this frame
@@ -95,11 +96,14 @@ struct BlobTrackerOptions {
   /// predicted ellipse (its shape widened by its position uncertainty); only otherwise does it
   /// start a track. Keeps the identity of a hand that moved faster than predicted.
   double reacquire_gate_sigma = 3.0;
+  /// A blob no track's density reaches whose centre lies within this many standard deviations
+  /// of a seen track's ellipse is a piece of that object that came loose, and joins it.
+  double attach_gate_sigma = 1.5;
   /// Two tracks that share a blob and move together (relative speed below
   /// merge_max_relative_speed blob diameters per second) for merge_after_s are one object
-  /// that had broken in two (a forearm in two pieces for a frame): the younger is absorbed.
-  /// A hand held before the face for a drink (1 to 2 s, and it moves on the way) stays apart.
-  double merge_after_s = 4.0;
+  /// that had broken in two (a forearm in two pieces for a frame): MergeTogether absorbs the
+  /// younger, unless its caller says the pair is two objects (a hand held before a face).
+  double merge_after_s = 1.0;
   double merge_max_relative_speed = 0.5;
   bool IsValid(std::string* error) const;
   std::vector<common::OptionField> Fields();
@@ -141,6 +145,10 @@ class BlobTracker {
   void Reset();
   /// One frame's blobs at time_s (seconds, increasing).
   void Track(double time_s, const SkinBlobs& blobs);
+  /// After Track: merges the pairs of tracks that have shared a blob and moved together for
+  /// merge_after_s (the younger is absorbed by the older), except those keep_apart(a, b) says
+  /// are two objects. Call once per frame.
+  void MergeTogether(double time_s, const std::function<bool(const BlobTrack&, const BlobTrack&)>& keep_apart = {});
   /// Live tracks (seen this frame or coasting), in the order they were started.
   const std::vector<BlobTrack>& tracks() const { return tracks_; }
 
@@ -148,7 +156,6 @@ class BlobTracker {
   void Predict(double dt_s);
   void BuildSupport(const SkinBlobs& blobs);
   void UpdateTrack(BlobTrack* track, double time_s);
-  void MergeTogetherTracks(double time_s);
   BlobTrack NewTrack(const std::vector<cv::Point>& pixels, int blob, double time_s);
 
   BlobTrackerOptions options_;

@@ -76,8 +76,9 @@ class SkinColourModel {
 
   /// Forgets the online evidence.
   void Reset();
-  /// Adds one frame's evidence: the colour cells of its foreground pixels and of the pixels
-  /// of blobs classified as faces with high confidence (a subset of the former). Call once per
+  /// Adds one frame's evidence: the colour cells of a sample of foreground pixels and of those
+  /// of them that belong to blobs classified as faces with high confidence (the tracker
+  /// samples around its confident faces). Call once per
   /// frame, after classification; it first forgets (online_decay) and then recomputes the mixed
   /// table.
   void Update(const ColourTable& foreground_counts, const ColourTable& face_counts);

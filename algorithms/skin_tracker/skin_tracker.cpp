@@ -103,7 +103,6 @@ const SkinFrame& SkinTracker::Process(double time_s, const cv::Mat& bgr) {
   }
   const int min_sum = TrainedMinSum();
   const int low = static_cast<int>(std::ceil(options_.detection.low_threshold * 255.0 - 1e-9));
-  foreground_counts_.fill(0.0f);
   frame_ = SkinFrame{};
   for (int y = 0; y < bgr.rows; ++y) {
     const auto* in = bgr.ptr<cv::Vec3b>(y);
@@ -118,7 +117,6 @@ const SkinFrame& SkinTracker::Process(double time_s, const cv::Mat& bgr) {
       const int b = ColourBin(in[x][0], in[x][1], in[x][2], min_sum);
       if (b < 0) continue;
       bin[x] = static_cast<std::int16_t>(b);
-      foreground_counts_[static_cast<std::size_t>(b)] += 1.0f;
       p[x] = lut[static_cast<std::size_t>(b)];
       if (p[x] >= low) ++frame_.skin_px;
     }
@@ -126,26 +124,47 @@ const SkinFrame& SkinTracker::Process(double time_s, const cv::Mat& bgr) {
   DetectBlobs(probability_, options_.detection, &blobs_);
   tracker_.Track(time_s, blobs_);
   classifier_.Update(tracker_.tracks());
+  // Pieces of one object merge; a face and the hand in front of it, or two faces, do not.
+  tracker_.MergeTogether(time_s, [&](const BlobTrack& a, const BlobTrack& b) {
+    const Belief ba = classifier_.BeliefOf(a.id), bb = classifier_.BeliefOf(b.id);
+    const double confident = options_.confident_face_belief;
+    const auto max_of = [](const Belief& x) { return *std::max_element(x.begin(), x.end()); };
+    const bool a_face = classifier_.ClassOf(a.id) == common::BlobClass::kFace;
+    const bool b_face = classifier_.ClassOf(b.id) == common::BlobClass::kFace;
+    return max_of(ba) >= confident && max_of(bb) >= confident && (a_face || b_face);
+  });
 
-  // Online evidence (section II-D): the colours of confidently classified faces are skin, the
-  // rest of the foreground is the sample they are a share of. A confident hand is skin too but
-  // not a face: its pixels are left out of the sample rather than counted against skin.
+  // Online evidence (section II-D), "from tracks classified as facial tracks with high
+  // confidence": around each such face (its box, widened by half on every side) the face's
+  // pixels are skin and the rest of the foreground (hair, collar, the wall behind a shadow)
+  // is not; blobs of confident hands are skin but not a face and are left out. Sampling
+  // around the faces only keeps other people, whose faces are not yet confident, and far
+  // clothes out of a sample they do not belong to.
   const std::vector<BlobTrack>& tracks = tracker_.tracks();
+  foreground_counts_.fill(0.0f);
   face_counts_.fill(0.0f);
+  std::vector<char> hand_blob(blobs_.blobs.size(), 0);
+  std::vector<const BlobTrack*> faces;
   for (const BlobTrack& t : tracks) {
-    if (!t.Seen() || t.frames_seen < kMinFramesForEvidence) continue;
-    const Belief belief = classifier_.BeliefOf(t.id);
-    const double face = belief[static_cast<int>(common::BlobClass::kFace)];
-    const bool confident_face = face >= options_.confident_face_belief;
-    const bool confident_hand = 1.0 - face >= options_.confident_face_belief;
-    if (!confident_face && !confident_hand) continue;
-    for (const cv::Point& q : t.pixels) {
-      const std::int16_t b = bins_.at<std::int16_t>(q);
-      if (b < 0) continue;
-      if (confident_face) {
-        face_counts_[static_cast<std::size_t>(b)] += 1.0f;
-      } else {
-        foreground_counts_[static_cast<std::size_t>(b)] -= 1.0f;
+    if (!t.Seen() || t.frames_seen < kMinFramesForEvidence || t.blob < 0) continue;
+    const double face = classifier_.BeliefOf(t.id)[static_cast<int>(common::BlobClass::kFace)];
+    if (face >= options_.confident_face_belief) faces.push_back(&t);
+    if (1.0 - face >= options_.confident_face_belief) hand_blob[static_cast<std::size_t>(t.blob)] = 1;
+  }
+  for (const BlobTrack* face : faces) {
+    const cv::Rect box = blobs_.blobs[static_cast<std::size_t>(face->blob)].box;
+    const cv::Rect window =
+        cv::Rect(box.x - box.width / 2, box.y - box.height / 2, 2 * box.width, 2 * box.height) &
+        cv::Rect(0, 0, bgr.cols, bgr.rows);
+    for (int y = window.y; y < window.y + window.height; ++y) {
+      const auto* bin = bins_.ptr<std::int16_t>(y);
+      const auto* label = blobs_.labels.ptr<int>(y);
+      for (int x = window.x; x < window.x + window.width; ++x) {
+        if (bin[x] < 0) continue;  // background, or too dark to have a colour
+        const int blob = label[x] - 1;
+        if (blob >= 0 && blob != face->blob && hand_blob[static_cast<std::size_t>(blob)]) continue;
+        foreground_counts_[static_cast<std::size_t>(bin[x])] += 1.0f;
+        if (blob == face->blob) face_counts_[static_cast<std::size_t>(bin[x])] += 1.0f;
       }
     }
   }

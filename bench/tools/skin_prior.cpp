@@ -16,7 +16,7 @@
 // lets through when the light changes. The colours are those of the noisy sensor image, so
 // the sensor's noise is in the table. Then P(s | c) = skin(c) / (foreground(c) + kPseudoCount)
 // on histograms smoothed by a Gaussian of kSmoothingBins chromaticity cells in each brightness
-// level (skin_colour.h says what a colour cell is). The table keeps the window of cells where
+// level and by (1 2 1) across levels (skin_colour.h says what a colour cell is). The table keeps the window of cells where
 // the prior is not 0.
 //
 //   posebench_skin_prior --out algorithms/skin_tracker/skin_prior_table.inc [--samples N] [--seed S]
@@ -46,7 +46,7 @@ namespace st = posebench::skin_tracker;
 constexpr int kMinSum = 45;                 // R + G + B below this has no chromaticity
 constexpr double kBackgroundWeight = 0.05;  // room pixels' weight in P(c)
 constexpr double kPseudoCount = 2.0;        // foreground pixels added to every cell
-constexpr double kSmoothingBins = 0.75;     // histogram smoothing, cells
+constexpr double kSmoothingBins = 1.0;      // histogram smoothing, chromaticity cells
 constexpr int kFramesPerSample = 3;
 // Cells below this prior are 0: far below the detection's thresholds (0.15 and 0.5), they only
 // widen the table (a few blended edge pixels give any colour a trace of skin).
@@ -118,7 +118,7 @@ bool Render(const std::string& text, const std::vector<int>& frames, std::vector
 
 int Usage(const char* why) {
   std::cerr << (why ? std::string("posebench_skin_prior: ") + why + "\n" : "")
-            << "usage: posebench_skin_prior --out FILE [--samples N (300)] [--seed S (1)]\n"
+            << "usage: posebench_skin_prior --out FILE [--samples N (600)] [--seed S (1)]\n"
                "Trains paper 002's offline skin prior from rendered skin of every tone and writes\n"
                "it as a C++ table (algorithms/skin_tracker/skin_prior_table.inc).\n";
   return why ? 2 : 0;
@@ -128,7 +128,7 @@ int Usage(const char* why) {
 
 int main(int argc, char** argv) {
   std::string out_path;
-  int samples = 300;
+  int samples = 600;
   std::uint64_t seed = 1;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -213,10 +213,22 @@ int main(int argc, char** argv) {
     std::cerr << "\rposebench_skin_prior: " << (s + 1) << "/" << samples << " bodies" << std::flush;
   }
   std::cerr << "\n";
-  // Smoothed within each brightness plane (chromaticity is where the noise spreads colours).
-  for (int y = 0; y < st::kBrightnessBins; ++y) {
-    cv::GaussianBlur(skin[y], skin[y], cv::Size(5, 5), kSmoothingBins, kSmoothingBins, cv::BORDER_CONSTANT);
-    cv::GaussianBlur(foreground[y], foreground[y], cv::Size(5, 5), kSmoothingBins, kSmoothingBins, cv::BORDER_CONSTANT);
+  // Smoothed within each brightness plane (chromaticity is where the noise spreads colours),
+  // then across neighbouring brightness levels (1 2 1), so that a colour near a level's edge
+  // does not jump between two estimates.
+  for (std::vector<cv::Mat>* planes : {&skin, &foreground}) {
+    for (cv::Mat& plane : *planes) {
+      cv::GaussianBlur(plane, plane, cv::Size(7, 7), kSmoothingBins, kSmoothingBins, cv::BORDER_CONSTANT);
+    }
+    std::vector<cv::Mat> across(planes->size());
+    for (int y = 0; y < st::kBrightnessBins; ++y) {
+      across[y] = 2.0 * (*planes)[y];
+      double weight = 2.0;
+      if (y > 0) { across[y] += (*planes)[y - 1]; weight += 1.0; }
+      if (y + 1 < st::kBrightnessBins) { across[y] += (*planes)[y + 1]; weight += 1.0; }
+      across[y] /= weight;
+    }
+    *planes = across;
   }
   std::vector<float> prior(st::kNumColourBins, 0.0f);
   int r0 = st::kChromaBins, r1 = -1, g0 = st::kChromaBins, g1 = -1;

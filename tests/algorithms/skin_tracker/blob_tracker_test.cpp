@@ -134,11 +134,30 @@ TEST(BlobTrackerTest, TwoPiecesOfOneObjectMovingTogetherBecomeOneTrack) {
     cv::rectangle(p, cv::Rect(x + (f == 0 ? 34 : 30), 100, 30, 14), 255, cv::FILLED);
     DetectBlobs(p, detection, &blobs);
     tracker.Track(f / kFps, blobs);
+    tracker.MergeTogether(f / kFps);
     if (f == 0) EXPECT_EQ(tracker.tracks().size(), 2u);
   }
   ASSERT_EQ(tracker.tracks().size(), 1u);
   EXPECT_EQ(tracker.tracks()[0].id, 1);  // the older one stays
   EXPECT_EQ(tracker.tracks()[0].pixels.size(), 60u * 14u);
+}
+
+TEST(BlobTrackerTest, APairTheCallerKeepsApartIsNotMerged) {
+  BlobTrackerOptions options;
+  options.merge_after_s = 0.5;
+  BlobTracker tracker(options);
+  BlobDetectionOptions detection;
+  detection.close_radius_px = 0;
+  SkinBlobs blobs;
+  for (int f = 0; f < 30; ++f) {
+    cv::Mat p = cv::Mat::zeros(240, 320, CV_8U);
+    cv::rectangle(p, cv::Rect(60, 100, 30, 14), 255, cv::FILLED);
+    cv::rectangle(p, cv::Rect(f == 0 ? 94 : 90, 100, 30, 14), 255, cv::FILLED);
+    DetectBlobs(p, detection, &blobs);
+    tracker.Track(f / kFps, blobs);
+    tracker.MergeTogether(f / kFps, [](const BlobTrack&, const BlobTrack&) { return true; });
+  }
+  EXPECT_EQ(tracker.tracks().size(), 2u);
 }
 
 }  // namespace
