@@ -32,7 +32,9 @@ bool BlobTrackerOptions::IsValid(std::string* error) const {
   };
   if (hypotheses_per_track < 4) return fail("hypotheses_per_track must be >= 4");
   if (cell_px < 1 || cell_px > 32) return fail("cell_px must be in [1, 32]");
-  if (!(kernel_sigma_px > 0.0)) return fail("kernel_sigma_px must be > 0");
+  if (!(kernel_sigma_px > 0.0) || !(max_kernel_sigma_px >= kernel_sigma_px)) {
+    return fail("need 0 < kernel_sigma_px <= max_kernel_sigma_px");
+  }
   if (!(support_fraction > 0.0 && support_fraction < 1.0)) return fail("support_fraction must be in (0, 1)");
   if (!(acceleration_sigma_px_s2 >= 0.0)) return fail("acceleration_sigma_px_s2 must be >= 0");
   if (!(measurement_sigma_px > 0.0)) return fail("measurement_sigma_px must be > 0");
@@ -171,8 +173,11 @@ void BlobTracker::BuildSupport(const SkinBlobs& blobs) {
     const BlobTrack& t = tracks_[ti];
     if (t.hypotheses_px.empty()) continue;
     const double position_var = 0.5 * (t.covariance(0, 0) + t.covariance(1, 1));
+    // Capped: a track coasting for long has a position uncertainty the size of the image, and
+    // a density that wide claims everything (and costs a blur of the whole image).
     const double sigma_cells =
-        std::sqrt(options_.kernel_sigma_px * options_.kernel_sigma_px + position_var) / cell;
+        std::min(std::sqrt(options_.kernel_sigma_px * options_.kernel_sigma_px + position_var),
+                 options_.max_kernel_sigma_px) / cell;
     const Eigen::Vector2d c = t.Centre();
     float x0 = std::numeric_limits<float>::max(), y0 = x0, x1 = -x0, y1 = -x0;
     for (const Eigen::Vector2f& h : t.hypotheses_px) {
@@ -464,6 +469,7 @@ std::vector<common::OptionField> BlobTrackerOptions::Fields() {
       {"hypotheses_per_track", "", "pixel hypotheses a track carries", &hypotheses_per_track},
       {"cell_px", "px", "cell of the association's density grid", &cell_px},
       {"kernel_sigma_px", "px", "density kernel width without motion uncertainty", &kernel_sigma_px},
+      {"max_kernel_sigma_px", "px", "widest density kernel, however uncertain the track", &max_kernel_sigma_px},
       {"support_fraction", "fraction of peak", "lowest density that supports a track", &support_fraction},
       {"acceleration_sigma_px_s2", "px/s^2", "Kalman process noise (acceleration)", &acceleration_sigma_px_s2},
       {"measurement_sigma_px", "px", "Kalman measurement noise of a blob centroid", &measurement_sigma_px},

@@ -76,6 +76,9 @@ struct BlobTrackerOptions {
   int cell_px = 4;
   /// Width of the density kernel with no motion uncertainty, pixels.
   double kernel_sigma_px = 3.0;
+  /// The widest kernel, whatever the uncertainty, pixels: a third of an arm's reach at 1.5 m
+  /// (wide enough to catch a hand a frame late, narrow enough not to claim the image).
+  double max_kernel_sigma_px = 40.0;
   /// A cell belongs to a track at densities of at least this fraction of the track's peak.
   double support_fraction = 0.04;
   /// Kalman process noise: the standard deviation of the blob's acceleration, pixels / s^2

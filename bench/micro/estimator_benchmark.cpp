@@ -2,7 +2,7 @@
 // estimator (BM_Estimator/NAME), Process on a fixed set of rendered frames, rendered once per
 // process outside the timing loop. The first set is ten frames of the real avatar waving in the
 // furnished room, seen by a 640x480 Kinect with sensor noise and both simulated detectors
-// (NiTE registering at once); an estimator that needs what it
+// (NiTE registering at once), after ten frames of the empty room (every Reset gets them); an estimator that needs what it
 // lacks (a fish-eye, several views) gets the same frames with a 185-degree fish-eye added. One
 // iteration is one frame, cycling through the set (a new pass is a new sequence: Reset); items/s
 // are frames/s on one core. The label names the set and how many of its frames had an estimate.
@@ -30,7 +30,7 @@ props:
   - {kind: chair, position_m: [1.0, 0, -0.5]}
   - {kind: table, position_m: [-1.3, 0, -0.8], yaw_deg: 15}
 cameras:
-  - {name: kinect, model: kinect_v1, position_m: [0, 1.1, 2.8], look_at_m: [0, 1, 0],
+  - {name: kinect, model: kinect_v1, position_m: [0, 1.1, 2.8], look_at_m: [0, 1, 0], background_frames: 10,
      detectors: [{name: kinect_skeleton, acquisition_s: 0.1, registration_success_probability: 1,
                   unregistrable_probability: 0}, openpose_body25]}
 )";
@@ -45,6 +45,7 @@ struct FrameSet {
   std::string name, error;
   std::vector<sim::WorldFrame> frames;           // own the images
   std::vector<common::Observation> observations;  // refer into frames
+  common::Background background;                 // the empty room (paper 002 learns from it)
 };
 
 std::unique_ptr<FrameSet> Render(const std::string& name, const std::string& yaml) {
@@ -54,6 +55,7 @@ std::unique_ptr<FrameSet> Render(const std::string& name, const std::string& yam
   if (!sim::ParseScenario("name: " + name + yaml, name + ".yaml", &scenario, &set->error)) return set;
   const auto world = sim::World::Create(scenario, sim::WorldOptions{}, &set->error);
   if (!world) return set;
+  sim::BackgroundOf(world.get(), &set->background);
   set->frames.resize(kFramesPerSet);
   set->observations.resize(kFramesPerSet);
   for (int i = 0; i < kFramesPerSet; ++i) {
@@ -99,6 +101,7 @@ void RunEstimator(benchmark::State& state, const std::string& name) {
   }
   // A first pass allocates the buffers; an estimator that finds nothing would be timed on its
   // failure path, which is not what it costs.
+  estimator->Reset(set->background);
   int valid = 0;
   for (const common::Observation& o : set->observations) valid += estimator->Process(o).valid;
   if (valid == 0) {
@@ -108,7 +111,7 @@ void RunEstimator(benchmark::State& state, const std::string& name) {
   std::size_t i = 0;
   for (auto _ : state) {
     if (i == set->observations.size()) {
-      estimator->Reset(common::Background{});
+      estimator->Reset(set->background);
       i = 0;
     }
     common::Estimate estimate = estimator->Process(set->observations[i++]);

@@ -1,0 +1,86 @@
+// Paper 002's speed figure: the skin tracker on one core with four people at the bar, 640x480
+// (the paper: "exceeding 20 frames per second" for its whole system; the issue: at least 60
+// for the tracker). Frames of scenarios/ci_bartender.yaml's setting rendered once per process:
+// four customers at a 1.05 m bar before a Kinect v1, raising hands and touching faces, after 30
+// empty-bar frames. One iteration is one frame; items/s are frames/s.
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "algorithms/skin_tracker/skin_tracker.h"
+#include "sim/world.h"
+
+namespace posebench::bench {
+namespace {
+
+constexpr const char* kBar = R"(
+name: four_at_the_bar
+fps: 15
+frames: 120
+seed: 7
+people:
+  - {preset: male_p50, start: {x_m: -0.75, z_m: 0.6, yaw_deg: 10}, motion: [{clip: raise_hand, side: right}, {clip: hand_to_face}]}
+  - {preset: female_p50, start: {x_m: -0.25, z_m: 0.4, yaw_deg: 0}, motion: [{clip: wave, side: left}, {clip: stand, duration_s: 2}]}
+  - {preset: male_p05, start: {x_m: 0.25, z_m: 0.7, yaw_deg: -5}, motion: [{clip: hand_to_face, side: left}, {clip: point_sideways}]}
+  - {preset: female_p05, start: {x_m: 0.75, z_m: 0.5, yaw_deg: -15}, motion: [{clip: stand, duration_s: 2}, {clip: raise_hand}]}
+props:
+  - {kind: table, position_m: [0, 0, 1.6], params: {height_m: 1.05, size_x_m: 3.0, size_z_m: 0.5}}
+cameras:
+  - {name: kinect, model: kinect_v1, position_m: [0.0, 1.5, 2.5], look_at_m: [0.0, 1.45, 0.5], background_frames: 30}
+)";
+constexpr int kFrames = 60;
+constexpr int kFrameStep = 2;
+
+struct Frames {
+  std::string error;
+  std::vector<sim::WorldFrame> frames;
+  std::vector<cv::Mat> empty;
+};
+
+const Frames& Render() {
+  static std::unique_ptr<Frames> set = [] {
+    auto s = std::make_unique<Frames>();
+    sim::Scenario scenario;
+    if (!sim::ParseScenario(kBar, "four_at_the_bar.yaml", &scenario, &s->error)) return s;
+    const auto world = sim::World::Create(scenario, sim::WorldOptions{}, &s->error);
+    if (!world) return s;
+    common::Background background;
+    sim::BackgroundOf(world.get(), &background);
+    for (const common::CameraObservation& f : background.Frames(0)) s->empty.push_back(f.bgr.clone());
+    s->frames.resize(kFrames);
+    for (int i = 0; i < kFrames; ++i) world->RenderFrame(i * kFrameStep, &s->frames[i]);
+    return s;
+  }();
+  return *set;
+}
+
+void BM_SkinTrackerFourPeople(benchmark::State& state) {
+  const Frames& set = Render();
+  if (!set.error.empty()) {
+    state.SkipWithError(set.error.c_str());
+    return;
+  }
+  skin_tracker::SkinTracker tracker{skin_tracker::Options{}};
+  tracker.Reset(set.empty);
+  std::size_t i = 0, blobs = 0;
+  for (auto _ : state) {
+    if (i == set.frames.size()) {
+      tracker.Reset(set.empty);
+      i = 0;
+    }
+    const sim::WorldFrame& f = set.frames[i];
+    const skin_tracker::SkinFrame& out = tracker.Process(f.time_s, f.cameras[0].bgr);
+    blobs += out.blobs.size();
+    ++i;
+    benchmark::DoNotOptimize(out);
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["blobs_per_frame"] = benchmark::Counter(static_cast<double>(blobs) / static_cast<double>(state.iterations()));
+  state.SetLabel("4 people, 640x480, one core");
+}
+BENCHMARK(BM_SkinTrackerFourPeople)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace posebench::bench
