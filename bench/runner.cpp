@@ -227,7 +227,7 @@ bool RunSequence(FrameSource& source, const std::vector<EstimatorSpec>& specs,
       for (std::size_t k = 0; k < estimators.size(); ++k) {
         EstimatorRunResult& r = result.estimators[k];
         if (done == 0) {
-          const std::string missing = common::MissingInputs(r.needs, observation);
+          const std::string missing = common::MissingInputs(r.needs, observation, &background);
           if (!missing.empty()) {
             r.skipped = true;
             r.skip_reason = r.name + " " + missing + "; " + result.scenario + " has none";

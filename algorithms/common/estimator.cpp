@@ -73,11 +73,12 @@ const char* InputName(Input input) {
     case Input::kMultiView: return "multi_view";
     case Input::kKinectSkeleton: return kKinectSkeletonName;
     case Input::kOpenPoseBody25: return kOpenPoseBody25Name;
+    case Input::kEmptyScene: return "empty_scene";
   }
   return "unknown";
 }
 
-std::string MissingInputs(Inputs inputs, const Observation& observation) {
+std::string MissingInputs(Inputs inputs, const Observation& observation, const Background* background) {
   bool rgb = false, depth = false, fisheye = false, kinect = false, openpose = false;
   for (const CameraObservation& c : observation.cameras) {
     rgb = rgb || !c.bgr.empty();
@@ -96,6 +97,13 @@ std::string MissingInputs(Inputs inputs, const Observation& observation) {
   need(Input::kMultiView, observation.cameras.size() >= 2, "two or more cameras");
   need(Input::kKinectSkeleton, kinect, "a kinect_skeleton detector");
   need(Input::kOpenPoseBody25, openpose, "an openpose_body25 detector");
+  bool empty_scene = false;
+  if (background != nullptr) {
+    for (const std::vector<CameraObservation>& frames : background->cameras) {
+      for (const CameraObservation& f : frames) empty_scene = empty_scene || !f.bgr.empty();
+    }
+  }
+  need(Input::kEmptyScene, empty_scene, "empty-scene colour frames (background_frames)");
   return missing.empty() ? "" : "needs " + missing;
 }
 

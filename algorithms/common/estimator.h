@@ -32,6 +32,9 @@ enum class Input : std::uint32_t {
   kKinectSkeleton = 1u << 4,
   /// A camera's openpose_body25 detector channel.
   kOpenPoseBody25 = 1u << 5,
+  /// Empty-scene frames (a camera's background_frames) from a camera that gives colour, at
+  /// Reset: what paper 002 learns its background model from.
+  kEmptyScene = 1u << 6,
 };
 using Inputs = std::uint32_t;
 constexpr Inputs operator|(Input a, Input b) {
@@ -40,12 +43,14 @@ constexpr Inputs operator|(Input a, Input b) {
 constexpr bool Has(Inputs set, Input i) { return (set & static_cast<Inputs>(i)) != 0; }
 /// The set holding one input.
 constexpr Inputs InputSet(Input i) { return static_cast<Inputs>(i); }
-/// "rgb", "depth", "fisheye", "multi_view", "kinect_skeleton", "openpose_body25".
+/// "rgb", "depth", "fisheye", "multi_view", "kinect_skeleton", "openpose_body25", "empty_scene".
 const char* InputName(Input input);
 inline constexpr Input kAllInputs[] = {Input::kRgb,       Input::kDepth,          Input::kFisheye,
-                                       Input::kMultiView, Input::kKinectSkeleton, Input::kOpenPoseBody25};
-/// Empty when the observation has what `inputs` asks for; otherwise says what is missing.
-std::string MissingInputs(Inputs inputs, const Observation& observation);
+                                       Input::kMultiView, Input::kKinectSkeleton, Input::kOpenPoseBody25,
+                                       Input::kEmptyScene};
+/// Empty when the observation (and the sequence's empty-scene frames, `background`; none when
+/// null) has what `inputs` asks for; otherwise says what is missing.
+std::string MissingInputs(Inputs inputs, const Observation& observation, const Background* background = nullptr);
 
 class Estimator {
  public:

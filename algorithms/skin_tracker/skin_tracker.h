@@ -114,7 +114,7 @@ class SkinTrackerEstimator final : public common::DescribedEstimator<SkinTracker
       .description = "paper 002: skin-colour blobs (Bayesian skin model with online adaptation, Kalman "
                      "tracks with pixel hypotheses), classified face / left hand / right hand",
       .paper = "002",
-      .needs = common::InputSet(common::Input::kRgb),
+      .needs = common::Input::kRgb | common::Input::kEmptyScene,
       .gives = common::OutputSet(common::Output::kBlobs),
   };
 

@@ -92,7 +92,7 @@ void RunEstimator(benchmark::State& state, const std::string& name) {
       state.SkipWithError(candidate.error.c_str());
       return;
     }
-    missing = common::MissingInputs(info->needs, candidate.observations.front());
+    missing = common::MissingInputs(info->needs, candidate.observations.front(), &candidate.background);
     if (missing.empty()) set = &candidate;
   }
   if (!set) {

@@ -46,7 +46,7 @@ common::Background EmptyRoom(int frames) {
 TEST(SkinTrackerTest, DeclaresColourInBlobsOut) {
   SkinTrackerEstimator e{Options{}};
   EXPECT_EQ(e.Name(), "skin_tracker");
-  EXPECT_EQ(e.Needs(), static_cast<common::Inputs>(common::Input::kRgb));
+  EXPECT_EQ(e.Needs(), common::Input::kRgb | common::Input::kEmptyScene);
   EXPECT_EQ(e.Gives(), static_cast<common::Outputs>(common::Output::kBlobs));
 }
 
