@@ -1,7 +1,7 @@
 # The CI suite: what the README's test command runs and checks against the committed baseline
-# (reports/baseline/ci). Small on purpose: about 260 frames, well under a minute on 2 cores.
+# (reports/baseline/ci). Small on purpose: about 590 frames, about a minute on 2 cores.
 suite: ci
-description: CI regression suite (torso orientation, floor position, posture, several people, the simulated detectors) for the built-in estimators
+description: CI regression suite (torso orientation, floor position, posture, several people, the simulated detectors, paper 002's bar and head turning) for the built-in estimators
 scenarios:
   - wave_kinect.yaml
   - turn_in_place.yaml
@@ -9,7 +9,9 @@ scenarios:
   - ci_lying.yaml
   - ci_two_people.yaml
   - ci_four_people.yaml
-estimators: [floor_centroid, torso_pca, kinect_skeleton, openpose_body25]
+  - ci_bartender.yaml
+  - ci_head_turning.yaml
+estimators: [floor_centroid, torso_pca, kinect_skeleton, openpose_body25, skin_tracker]
 check:
   # Results are deterministic: on the same binary and Mesa nothing moves. These tolerances
   # allow rounding and small, deliberate changes; a larger change must rewrite the baseline
@@ -65,6 +67,42 @@ check:
     openpose_body25/detection.false_detections: {max: 10}  # [2 people]
     openpose_body25/image_joints.pck_percent: {min: 85}    # [97.4 %]
     openpose_body25/image_joints.mean_error_px: {max: 15}  # [6.6 px]
+    # Paper 002's bar (ci_bartender: four customers behind a 1.05 m counter, the image ends at
+    # their hips): the depth references follow one person of four, whose floor position is the
+    # upper body's over the bar.
+    ci_bartender/floor_centroid/detection.dp_percent: {min: 10}          # [20.1 %]
+    ci_bartender/floor_centroid/detection.false_detections: {max: 80}    # [39 people]
+    ci_bartender/floor_centroid/floor_position.mean_error_m: {max: 0.7}  # [0.35 m]
+    ci_bartender/floor_centroid/floor_position.std_error_m: {max: 0.7}   # [0.38 m]
+    ci_bartender/floor_centroid/floor_position.max_error_m: {max: 1.5}   # [0.99 m]
+    ci_bartender/floor_centroid/tracking.mota_percent: {min: 5}          # [14.6 %]
+    ci_bartender/torso_pca/detection.dp_percent: {min: 12}               # [25.1 %]
+    ci_bartender/torso_pca/torso_yaw.dp_percent: {min: 12}               # [25.1 %]
+    ci_bartender/torso_pca/detection.false_detections: {max: 20}         # [4 people]
+    ci_bartender/torso_pca/floor_position.mean_error_m: {max: 0.8}       # [0.47 m]
+    ci_bartender/torso_pca/floor_position.std_error_m: {max: 0.7}        # [0.42 m]
+    ci_bartender/torso_pca/floor_position.max_error_m: {max: 1.5}        # [1.0 m]
+    # Head turning (ci_head_turning): past 70 deg of head yaw the body turns too, until it faces
+    # away, and torso_pca reports the camera-facing half: errors near 180 deg are its ambiguity.
+    ci_head_turning/torso_pca/torso_yaw.mean_error_deg: {max: 50}        # [31 deg]
+    ci_head_turning/torso_pca/torso_yaw.std_error_deg: {max: 80}         # [56 deg]
+    ci_head_turning/torso_pca/torso_yaw.max_error_deg: {max: 180}        # [179 deg]
+    # skin_tracker (paper 002) on ci_bartender and ci_head_turning; people are its faces, so a
+    # customer facing away is missed and a hand taken for a face is a false person.
+    skin_tracker/detection.dp_percent: {min: 50}                         # [66.9 %, bartender]
+    skin_tracker/detection.false_detections: {max: 300}                  # [131 people]
+    skin_tracker/tracking.mota_percent: {min: 30}                        # [47.9 %]
+    skin_tracker/tracking.identity_switches: {max: 10}                   # [2]
+    skin_tracker/blobs.face_detection_rate_percent: {min: 80}            # [96.1 %, bartender]
+    ci_head_turning/skin_tracker/blobs.face_detection_rate_percent: {min: 50}  # [63.4 %: a turned head's face box is its front half]
+    skin_tracker/blobs.detection_rate_percent: {min: 45}                 # [56.6 %, head turning]
+    skin_tracker/blobs.precision_percent: {min: 15}                      # [24.9 %]
+    skin_tracker/blobs.classification_accuracy_percent: {min: 45}        # [60.9 %, bartender]
+    skin_tracker/blobs.left_hand_detection_rate_percent: {min: 30}       # [49.2 %]
+    ci_bartender/skin_tracker/blobs.right_hand_detection_rate_percent: {min: 15}  # [27.7 %]
+    # (ci_head_turning's right hand hangs below the image: 0 %, held by the baseline alone.)
+    skin_tracker/blobs.identity_switches: {max: 90}                      # [35]
+    skin_tracker/blobs.identity_switches_per_person_minute: {max: 110}   # [44.9]
   # CI machines are shared and noisy: speed fails only when an estimator's cost relative to
   # the reference workload measured in the same run doubles.
   speed_tolerance_ratio: 2.0
