@@ -10,8 +10,8 @@
 #   120 deg; its Fig. 8);
 # - the attention rule of its user study: near the bar and the torso towards the robot.
 # Every camera records 30 empty-scene frames first (the tracker's background model).
-# The estimators, skin_tracker (colour only) and face_pose_lsm (head yaw), are being written;
-# the estimators line comes with them (until then `posebench run` runs every estimator).
+# The estimators: skin_tracker (colour only; blobs, people = faces) and face_pose_lsm (head
+# yaw, from the tracker's faces).
 suite: paper002
 description: Paper 002's bartending sequences (skin-colour face and hand tracking of up to four customers, illumination changes), head turning in normal and low light, and the attention rule
 scenarios:
@@ -22,3 +22,4 @@ scenarios:
   - paper002/head_turning_normal.yaml
   - paper002/head_turning_low_light.yaml
   - paper002/attention_seeking.yaml
+estimators: [skin_tracker]

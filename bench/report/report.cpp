@@ -41,6 +41,8 @@ const std::vector<Headline>& Headlines() {
       {"floor_position.mean_error_m", "floor error (m)"},
       {"posture.accuracy_percent", "posture accuracy (%)"},
       {"image_joints.pck_percent", "image PCK (%)"},
+      {"blobs.face_detection_rate_percent", "face blobs found (%)"},
+      {"blobs.classification_accuracy_percent", "blob classes right (%)"},
       {"tracking.mota_percent", "MOTA (%)"},
       {"tracking.identity_switches", "ID switches"},
   };
