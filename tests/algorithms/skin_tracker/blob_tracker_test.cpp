@@ -1,5 +1,7 @@
 #include "algorithms/skin_tracker/blob_tracker.h"
 
+#include <functional>
+
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
@@ -119,14 +121,16 @@ TEST(BlobTrackerTest, ATrackCoastsThroughAShortOcclusionAndEndsAfterALongOne) {
   EXPECT_TRUE(tracker.tracks().empty());
 }
 
-TEST(BlobTrackerTest, TwoPiecesOfOneObjectMovingTogetherBecomeOneTrack) {
+// Two pieces of one forearm, a gap apart for the first frame, then joined, moving together for
+// 2 s; MergeTogether with keep_apart after each frame. The tracks at the end.
+std::vector<BlobTrack> TwoPiecesMovingTogether(
+    const std::function<bool(const BlobTrack&, const BlobTrack&)>& keep_apart) {
   BlobTrackerOptions options;
   options.merge_after_s = 1.0;
   BlobTracker tracker(options);
   BlobDetectionOptions detection;
   detection.close_radius_px = 0;
   SkinBlobs blobs;
-  // Two pieces of one forearm, a gap apart for the first frame, then joined, moving together.
   for (int f = 0; f < 30; ++f) {
     cv::Mat p = cv::Mat::zeros(240, 320, CV_8U);
     const int x = 60 + 2 * f;
@@ -134,30 +138,21 @@ TEST(BlobTrackerTest, TwoPiecesOfOneObjectMovingTogetherBecomeOneTrack) {
     cv::rectangle(p, cv::Rect(x + (f == 0 ? 34 : 30), 100, 30, 14), 255, cv::FILLED);
     DetectBlobs(p, detection, &blobs);
     tracker.Track(f / kFps, blobs);
-    tracker.MergeTogether(f / kFps);
+    tracker.MergeTogether(f / kFps, keep_apart);
     if (f == 0) EXPECT_EQ(tracker.tracks().size(), 2u);
   }
-  ASSERT_EQ(tracker.tracks().size(), 1u);
-  EXPECT_EQ(tracker.tracks()[0].id, 1);  // the older one stays
-  EXPECT_EQ(tracker.tracks()[0].pixels.size(), 60u * 14u);
+  return tracker.tracks();
+}
+
+TEST(BlobTrackerTest, TwoPiecesOfOneObjectMovingTogetherBecomeOneTrack) {
+  const std::vector<BlobTrack> tracks = TwoPiecesMovingTogether({});
+  ASSERT_EQ(tracks.size(), 1u);
+  EXPECT_EQ(tracks[0].id, 1);  // the older one stays
+  EXPECT_EQ(tracks[0].pixels.size(), 60u * 14u);
 }
 
 TEST(BlobTrackerTest, APairTheCallerKeepsApartIsNotMerged) {
-  BlobTrackerOptions options;
-  options.merge_after_s = 0.5;
-  BlobTracker tracker(options);
-  BlobDetectionOptions detection;
-  detection.close_radius_px = 0;
-  SkinBlobs blobs;
-  for (int f = 0; f < 30; ++f) {
-    cv::Mat p = cv::Mat::zeros(240, 320, CV_8U);
-    cv::rectangle(p, cv::Rect(60, 100, 30, 14), 255, cv::FILLED);
-    cv::rectangle(p, cv::Rect(f == 0 ? 94 : 90, 100, 30, 14), 255, cv::FILLED);
-    DetectBlobs(p, detection, &blobs);
-    tracker.Track(f / kFps, blobs);
-    tracker.MergeTogether(f / kFps, [](const BlobTrack&, const BlobTrack&) { return true; });
-  }
-  EXPECT_EQ(tracker.tracks().size(), 2u);
+  EXPECT_EQ(TwoPiecesMovingTogether([](const BlobTrack&, const BlobTrack&) { return true; }).size(), 2u);
 }
 
 }  // namespace
