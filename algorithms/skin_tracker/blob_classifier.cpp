@@ -24,6 +24,10 @@ constexpr double kHandElongationDensity = 1.0 / 5.0;
 constexpr double kHandTiltDensity = 1.0 / 90.0;
 constexpr double kRestingHandElongation = 1.4, kRestingHandElongationSigma = 0.35;
 constexpr double kRestingHandTiltSigmaDeg = 25.0;
+// A blob above makes this one a hand only if it may be a face itself (a new track's uniform
+// belief is 1/3): a raised hand known to be a hand never does, even over a face whose belief
+// has gone wrong, so such a face can recover.
+constexpr double kMinAboveFaceBelief = 0.2;
 
 double Gaussian(double x, double mean, double sigma) {
   const double z = (x - mean) / sigma;
@@ -142,10 +146,11 @@ void BlobClassifier::Update(const std::vector<BlobTrack>& tracks) {
       const double od = Diameter(o);
       const Eigen::Vector2d d = o.mean_px - t.mean_px;
       // Above, as a face is above its own hands: higher by a gap and within reach, and at
-      // least as face-like (a raised hand above its face does not make the face a hand;
-      // another person's face level with this one is not above it).
+      // least as face-like and plausibly a face (a raised hand above its face does not make
+      // the face a hand; another person's face level with this one is not above it).
       const bool above = d.y() < -options_.above_gap_diameters * od && std::abs(d.x()) < options_.reach_diameters * od;
-      if (above && BeliefOf(o.id)[kFace] >= BeliefOf(t.id)[kFace]) f.top = false;
+      const double above_face = BeliefOf(o.id)[kFace];
+      if (above && above_face >= BeliefOf(t.id)[kFace] && above_face >= kMinAboveFaceBelief) f.top = false;
       if (d.norm() < options_.hand_face_max_diameters * std::max(diameter, od)) {
         body_velocity += o.Velocity();
         ++body_blobs;
