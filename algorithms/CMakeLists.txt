@@ -14,12 +14,18 @@ target_link_libraries(posebench_common PUBLIC Eigen3::Eigen ${OpenCV_LIBS})
 target_include_directories(posebench_common SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 
 # One estimator per folder (algorithms/NAME/, README.md): its CMakeLists.txt calls
-# posebench_add_estimator(NAME SOURCES...) and gets the library posebench_NAME, which links
-# posebench_common and nothing of sim/ or bench/. Every folder with a CMakeLists.txt is added
-# here, and posebench_estimators links them all for the bench.
+# posebench_add_estimator(NAME SOURCES... [USES OTHER...]) and gets the library posebench_NAME,
+# which links posebench_common and nothing of sim/ or bench/. USES declares the estimators
+# whose libraries it builds on (face_pose_lsm takes its faces from skin_tracker): it links
+# posebench_OTHER, and RegistryTest lets its folder include algorithms/OTHER/. Every folder
+# with a CMakeLists.txt is added here, and posebench_estimators links them all for the bench.
 function(posebench_add_estimator name)
-  add_library(posebench_${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "" "USES")
+  add_library(posebench_${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(posebench_${name} PUBLIC posebench_common)
+  foreach(used IN LISTS ARG_USES)
+    target_link_libraries(posebench_${name} PUBLIC posebench_${used})
+  endforeach()
   set_property(GLOBAL APPEND PROPERTY POSEBENCH_ESTIMATORS ${name})
 endfunction()
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -60,8 +61,28 @@ TEST(RegistryTest, TheReadmeTableIsTheRegistrys) {
          "`posebench list estimators --markdown`";
 }
 
-// The build links an estimator's tests with its own library and algorithms/common only; this
-// holds its includes to the same, so that not even a header of sim/ or bench/ slips in.
+// The estimators a folder's CMakeLists.txt declares it builds on: the names after USES in its
+// posebench_add_estimator(...) call (algorithms/CMakeLists.txt), which it links.
+std::set<std::string> UsedEstimators(const fs::path& folder) {
+  std::set<std::string> used;
+  const fs::path cmake = folder / "CMakeLists.txt";
+  if (!fs::exists(cmake)) return used;
+  const std::string text = testing::ReadText(cmake);
+  const std::regex call("posebench_add_estimator\\(([^)]*)\\)");
+  for (std::sregex_iterator m(text.begin(), text.end(), call), e; m != e; ++m) {
+    std::istringstream words((*m)[1].str());
+    bool after_uses = false;
+    for (std::string w; words >> w;) {
+      if (w == "USES") after_uses = true;
+      else if (after_uses) used.insert(w);
+    }
+  }
+  return used;
+}
+
+// The build links an estimator's tests with its own library, algorithms/common and the
+// libraries of the estimators it declares it uses (USES); this holds its includes to the same,
+// so that not even a header of sim/, bench/ or an undeclared estimator slips in.
 TEST(RegistryTest, AnEstimatorFolderIncludesOnlyAlgorithmsCommonAndItself) {
   const std::regex include("#include \"([^\"]+)\"");
   int folders = 0;
@@ -69,14 +90,23 @@ TEST(RegistryTest, AnEstimatorFolderIncludesOnlyAlgorithmsCommonAndItself) {
     if (!folder.is_directory()) continue;
     const std::string name = folder.path().filename().string();
     ++folders;
+    const std::set<std::string> used = UsedEstimators(folder.path());
+    for (const std::string& u : used) {
+      EXPECT_TRUE(fs::exists(kSource / "algorithms" / u / "CMakeLists.txt")) << name << " USES " << u << ", no estimator";
+      EXPECT_NE(u, name) << name << " USES itself";
+    }
     for (const auto& file : fs::recursive_directory_iterator(folder.path())) {
       const std::string ext = file.path().extension().string();
       if (ext != ".h" && ext != ".cpp") continue;
       const std::string text = testing::ReadText(file.path());
       for (std::sregex_iterator m(text.begin(), text.end(), include), e; m != e; ++m) {
         const std::string path = (*m)[1];
-        EXPECT_TRUE(path.rfind("algorithms/common/", 0) == 0 || path.rfind("algorithms/" + name + "/", 0) == 0)
-            << file.path() << " includes " << path;
+        const bool allowed = path.rfind("algorithms/common/", 0) == 0 || path.rfind("algorithms/" + name + "/", 0) == 0 ||
+                             std::any_of(used.begin(), used.end(), [&path](const std::string& u) {
+                               return path.rfind("algorithms/" + u + "/", 0) == 0;
+                             });
+        EXPECT_TRUE(allowed) << file.path() << " includes " << path
+                             << (used.empty() ? "" : " (its CMakeLists.txt declares USES of others only)");
       }
     }
   }
