@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 
+#include "algorithms/face_pose_lsm/face_pose_lsm.h"
 #include "algorithms/floor_centroid/floor_centroid.h"
 #include "algorithms/kinect_skeleton/kinect_skeleton.h"
 #include "algorithms/openpose_body25/openpose_body25.h"
@@ -16,6 +17,7 @@ namespace {
 // Every built-in estimator: one line per folder of algorithms/ (algorithms/README.md).
 std::vector<EstimatorInfo> BuiltInEstimators() {
   return {
+      MakeEstimatorInfo<face_pose_lsm::FacePoseLsmEstimator>(),
       MakeEstimatorInfo<floor_centroid::FloorCentroidEstimator>(),
       MakeEstimatorInfo<kinect_skeleton::KinectSkeletonEstimator>(),
       MakeEstimatorInfo<openpose_body25::OpenPoseBody25Estimator>(),

@@ -113,5 +113,11 @@ TEST(RegistryTest, AnEstimatorFolderIncludesOnlyAlgorithmsCommonAndItself) {
   EXPECT_GE(folders, 3);  // common and the two reference estimators at least
 }
 
+// USES is read from the folder's own call, and only after the keyword.
+TEST(RegistryTest, UsedEstimatorsAreTheNamesAfterUses) {
+  EXPECT_EQ(UsedEstimators(kSource / "algorithms" / "face_pose_lsm"), std::set<std::string>{"skin_tracker"});
+  EXPECT_TRUE(UsedEstimators(kSource / "algorithms" / "torso_pca").empty());
+}
+
 }  // namespace
 }  // namespace posebench::bench
