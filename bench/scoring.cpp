@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <utility>
 
@@ -40,6 +41,13 @@ bool ScoringOptions::IsValid(std::string* error) const {
     return false;
   }
   return true;
+}
+
+std::string HeadYawBinFigure(double lower_deg, double upper_deg) {
+  char name[64];
+  std::snprintf(name, sizeof name, "head_yaw.success_%03d_%03d_percent", static_cast<int>(std::lround(lower_deg)),
+                static_cast<int>(std::lround(upper_deg)));
+  return name;
 }
 
 SequenceScorer::SequenceScorer(common::Outputs outputs, const ScoringOptions& options)
@@ -340,6 +348,11 @@ std::vector<Figure> SequenceScorer::Summary() const {
     out.push_back({"head_yaw.dp_percent", metrics::Percent(s.error.frames_used, s.error.frames_total), "%", false});
     out.push_back({"head_yaw.success_percent", s.success_rate_percent, "%", false});
     AddAngle("head_yaw", s.error, &out);
+    // Paper 002's success per angle: one figure per 10 deg bin of |true yaw|,
+    // head_yaw.success_LLL_UUU_percent (NaN for a bin no frame fell in).
+    for (const metrics::HeadPoseBin& b : s.bins) {
+      out.push_back({HeadYawBinFigure(b.lower_deg, b.upper_deg), b.success_rate_percent, "%", false});
+    }
   }
   if (common::Has(outputs_, Output::kJoints)) {
     std::vector<std::optional<metrics::JointPositions>> e;

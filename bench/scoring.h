@@ -50,6 +50,7 @@
 #include "algorithms/common/estimate.h"
 #include "bench/metrics/angles.h"
 #include "bench/metrics/blobs.h"
+#include "bench/metrics/head_pose.h"
 #include "bench/metrics/people_tracking.h"
 #include "sim/ground_truth.h"
 
@@ -64,8 +65,10 @@ struct Figure {
 };
 
 struct ScoringOptions {
-  /// Paper 002's head-pose success threshold (bench/metrics/head_pose.h), degrees.
-  double head_success_threshold_deg = 10.0;
+  /// Paper 002's head-pose success threshold, degrees: an estimate succeeds when its yaw error
+  /// is at most this. 15, paper 002's issue's criterion ("error under 15 degrees";
+  /// bench/metrics/head_pose.h, kDefaultHeadPoseSuccessThresholdDeg).
+  double head_success_threshold_deg = metrics::kDefaultHeadPoseSuccessThresholdDeg;
   /// mAP / PCK threshold of paper 001, metres.
   double joint_threshold_m = 0.1;
   /// Gate for matching people on the floor: an estimated and a true person further apart than
@@ -176,6 +179,11 @@ class SequenceScorer {
   std::vector<Frame> frames_;
   metrics::PeopleTrackingScorer tracking_;
 };
+
+/// The name of paper 002's head-yaw success figure for the bin [lower, upper) of |true yaw|,
+/// degrees: "head_yaw.success_000_010_percent" (SequenceScorer::Summary gives one per 10 deg
+/// bin from 0 to 180; the report's success-by-angle table reads them).
+std::string HeadYawBinFigure(double lower_deg, double upper_deg);
 
 /// Summary figures as a JSON object: name -> {value, unit, better: "lower"|"higher"}.
 nlohmann::json FiguresToJson(const std::vector<Figure>& figures);

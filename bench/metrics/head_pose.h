@@ -7,7 +7,8 @@
 // to 120 deg". The success criterion itself is in the paper's reference [21], which is not
 // among posebench's papers: posebench makes it a parameter (an estimate succeeds when its
 // wrapped yaw error is at most success_threshold_rad) with kDefaultHeadPoseSuccessThresholdDeg
-// as the scenarios' default, and bins by the true yaw.
+// as the scenarios' default, and bins by the true yaw: 10 deg bins of |true yaw|, the paper's
+// angular step.
 #pragma once
 
 #include <optional>
@@ -17,9 +18,11 @@
 
 namespace posebench::bench::metrics {
 
-/// Posebench's default success threshold: within one of the paper's 10 deg direction steps.
-/// A posebench choice, not the paper's (see the file comment).
-inline constexpr double kDefaultHeadPoseSuccessThresholdDeg = 10.0;
+/// Posebench's default success threshold: paper 002's issue for face_pose_lsm states its
+/// success criterion as "error under 15 degrees" (the paper's own is in its reference [21],
+/// see the file comment). Half a bin more than the paper's 10 deg direction step: a frame held
+/// at a step and estimated within the neighbouring step's middle still counts.
+inline constexpr double kDefaultHeadPoseSuccessThresholdDeg = 15.0;
 
 /// How frames are binned: by |true yaw| in [0, 180] (the paper speaks of "angles up to
 /// 120 deg", which reads as the magnitude) or by the signed true yaw in (-180, 180].
