@@ -8,6 +8,7 @@
 
 #include "bench/registry.h"
 #include "bench/report/charts.h"
+#include "bench/report/head_pose_table.h"
 
 namespace posebench::bench::report {
 
@@ -62,6 +63,7 @@ void WritePublishedComparison(const Model& m, const PublishedFigures* published,
       {"torso_yaw", "Torso orientation"},    {"head_yaw", "Head yaw"},        {"joints", "3D joints"},
       {"joint_angles", "Joint angles (DOF)"}, {"floor_position", "Floor position"}, {"posture", "Posture"},
       {"detection", "Detection"},            {"timing", "Frames per second"}};
+  bool head_yaw_written = false;
   for (const auto& [family, title] : families) {
     std::vector<std::string> metrics;
     std::vector<Source> sources;
@@ -130,7 +132,13 @@ void WritePublishedComparison(const Model& m, const PublishedFigures* published,
     }
     out->html += "</ul></details>\n";
     out->markdown += "\n";
+    if (family == "head_yaw") {
+      WriteHeadYawSuccessByAngle(m, out);
+      head_yaw_written = true;
+    }
   }
+  // Paper 002's per-angle words need no published figure to stand beside this run's bins.
+  if (!head_yaw_written) WriteHeadYawSuccessByAngle(m, out);
 }
 
 }  // namespace posebench::bench::report

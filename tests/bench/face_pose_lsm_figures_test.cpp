@@ -1,12 +1,18 @@
-// Paper 002's head-pose figures: the 15 deg success threshold and the success rate per
-// 10 deg bin of |true yaw| in the scorer's summary.
+// Paper 002's head-pose figures: the 15 deg success threshold, the success rate per
+// 10 deg bin of |true yaw| in the scorer's summary, and the report's success-by-angle table
+// beside what the paper says of each bin.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "algorithms/common/rotation.h"
 #include "bench/metrics/head_pose.h"
+#include "bench/report/head_pose_table.h"
+#include "bench/report/published.h"
+#include "bench/report/published_comparison.h"
 #include "bench/scoring.h"
 
 namespace posebench::bench {
@@ -76,6 +82,71 @@ TEST(FacePoseLsmFiguresTest, SuccessIsCountedPerTenDegreeBinOfTheTrueYawsMagnitu
   }
   EXPECT_EQ(bins, 18);
   EXPECT_EQ(HeadYawBinFigure(170, 180), "head_yaw.success_170_180_percent");
+}
+
+// A model of one run: one scenario, face_pose_lsm with its bin figures.
+struct OneRun {
+  nlohmann::json figures = nlohmann::json::object();
+  nlohmann::json doc = nlohmann::json::object();
+  report::Model model;
+  OneRun() {
+    for (int lower = 0; lower < 180; lower += 10) {
+      figures[HeadYawBinFigure(lower, lower + 10)] = {{"value", lower < 120 ? 95.0 - lower / 4.0 : 20.0},
+                                                      {"unit", "%"}, {"better", "higher"}};
+    }
+    figures["head_yaw.success_percent"] = {{"value", 80.0}, {"unit", "%"}, {"better", "higher"}};
+    report::ScenarioGroup& g = model.scenarios.emplace_back();
+    g.name = "paper002_head_turning_normal";
+    report::Pair& p = g.pairs.emplace_back();
+    p.scenario = g.name;
+    p.estimator = "face_pose_lsm";
+    p.paper = "002";
+    p.doc = &doc;
+    p.figures = &figures;
+  }
+};
+
+TEST(FacePoseLsmFiguresTest, TheReportPrintsSuccessByAngleBesideWhatThePaperSays) {
+  EXPECT_EQ(report::PaperHeadYawSuccessText(0, 10), "> 50");
+  EXPECT_EQ(report::PaperHeadYawSuccessText(110, 120), "> 50");
+  EXPECT_EQ(report::PaperHeadYawSuccessText(120, 130), "");
+  const OneRun run;
+  report::Output out;
+  report::WriteHeadYawSuccessByAngle(run.model, &out);
+  const std::string& md = out.markdown;
+  EXPECT_NE(md.find("#### Head yaw: success by angle"), std::string::npos) << md;
+  EXPECT_NE(md.find("| true yaw, either way (deg) | paper 002, section III: paper's method (%) | this run: face_pose_lsm, "
+                    "scenario paper002_head_turning_normal (%) |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| 0-10 | > 50 | 95.00 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 110-120 | > 50 | 67.50 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 120-130 |  | 20.00 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 170-180 |  | 20.00 |"), std::string::npos) << md;
+  EXPECT_NE(out.html.find("<h4>Head yaw: success by angle</h4>"), std::string::npos);
+  // A run without the bin figures gets no table.
+  report::Model empty;
+  report::Output nothing;
+  report::WriteHeadYawSuccessByAngle(empty, &nothing);
+  EXPECT_TRUE(nothing.markdown.empty());
+}
+
+TEST(FacePoseLsmFiguresTest, TheTableStandsInThePublishedComparisonsHeadYawSection) {
+  report::PublishedFigures published;
+  std::string error;
+  ASSERT_TRUE(report::LoadPublishedFigures(report::DefaultPublishedFiguresPath(), &published, &error)) << error;
+  const OneRun run;
+  report::Output out;
+  report::WritePublishedComparison(run.model, &published, &out);
+  const auto section = out.markdown.find("### Head yaw (head_yaw)");
+  const auto table = out.markdown.find("#### Head yaw: success by angle");
+  ASSERT_NE(section, std::string::npos) << out.markdown;
+  ASSERT_NE(table, std::string::npos) << out.markdown;
+  EXPECT_LT(section, table);
+  // Exactly once, and before the next family's section.
+  EXPECT_EQ(out.markdown.find("#### Head yaw: success by angle", table + 1), std::string::npos);
+  const auto next = out.markdown.find("\n### ", section + 1);
+  if (next != std::string::npos) EXPECT_LT(table, next);
 }
 
 }  // namespace
