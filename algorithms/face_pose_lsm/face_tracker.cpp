@@ -378,10 +378,26 @@ void FaceTracker::UpdateFace(Face* face, const FaceObservation& obs, const cv::M
       face->has_head = true;
       face->head_outliers = 0;
     }
-  } else if (!face->has_head) {
+  } else if (face->has_head && face->head_outliers < options_.head.max_outlier_frames) {
+    ++face->head_outliers;  // the last outline stands in for a few frames
+  } else {
+    face->has_head = false;
+  }
+  // The outline in use must still hold the face (a coasting outline the face has left is not
+  // its head any more).
+  if (face->has_head) {
+    const Eigen::Vector2d d = obs.centre_px - face->head.centre_px;
+    const double r = face->head.radius_px;
+    if (std::abs(d.x()) > r || d.y() < -r || d.y() > options_.head.max_face_below_radii * r) {
+      face->has_head = false;
+      if (why.empty()) why = "the face has left the head's outline";
+    }
+  }
+  if (!face->has_head) {
     SetFailure(common::Failure::kTooFewPoints, "no head outline around the face: " + why, out);
     face->has_template = false;
     face->has_previous = false;
+    face->head_outliers = 0;
     return;
   }
   face->breadth_radius_px = face->breadth_radius_px > 0.0 ? std::min(face->breadth_radius_px, face->head.radius_px)

@@ -21,6 +21,7 @@ bool HeadCircleOptions::IsValid(std::string* error) const {
     return fail("min_radius_face_sd must be > 0 and below max_radius_face_sd");
   }
   if (!(smoothing > 0.0 && smoothing <= 1.0)) return fail("smoothing must be in (0, 1]");
+  if (!(max_face_below_radii > 0.0)) return fail("max_face_below_radii must be > 0");
   if (!(max_jump_fraction > 0.0)) return fail("max_jump_fraction must be > 0");
   if (max_outlier_frames < 0) return fail("max_outlier_frames must be >= 0");
   return true;
@@ -34,6 +35,7 @@ std::vector<common::OptionField> HeadCircleOptions::Fields() {
       {"neck_fraction", "fraction", "the silhouette narrowing below this fraction of the widest ends the head", &neck_fraction},
       {"min_radius_face_sd", "face sd", "smallest head radius, in face blob standard deviations", &min_radius_face_sd},
       {"max_radius_face_sd", "face sd", "largest head radius, in face blob standard deviations", &max_radius_face_sd},
+      {"max_face_below_radii", "head radii", "a face's centre at most this far below its head's centre", &max_face_below_radii},
       {"smoothing", "weight", "weight of this frame's head circle in the running one (1 = none)", &smoothing},
       {"max_jump_fraction", "radii", "a circle this far from the running one (centre or radius) is an outlier", &max_jump_fraction},
       {"max_outlier_frames", "frames", "outliers persisting longer restart the running circle", &max_outlier_frames},
@@ -157,6 +159,14 @@ std::optional<HeadCircle> FindHeadCircle(const cv::Mat& foreground_image, const 
       *why = "head silhouette of radius " + std::to_string(static_cast<int>(std::lround(c.radius_px))) +
              " px for a face of sd " + std::to_string(static_cast<int>(std::lround(face_sd_px))) + " px";
     }
+    return std::nullopt;
+  }
+  // A face lies on its head: its centre within the head's width and between the crown and a
+  // little below the chin. A blob elsewhere (the skin of a neckline, a hand below a head) has
+  // found some other outline.
+  const Eigen::Vector2d d = face_centre_px - c.centre_px;
+  if (std::abs(d.x()) > c.radius_px || d.y() < -c.radius_px || d.y() > o.max_face_below_radii * c.radius_px) {
+    if (why) *why = "the face's centre lies off the head's outline found above it";
     return std::nullopt;
   }
   return c;

@@ -56,13 +56,18 @@ struct HeadCircleOptions {
   /// head (the frontal face blob's is about 16 px for a head of radius 36 px). Dimensionless.
   double min_radius_face_sd = 1.2;
   double max_radius_face_sd = 4.0;
+  /// The face blob's centre lies on its head: within the head's radius of its centre across,
+  /// and from the crown to this many radii below the centre (a face blob with its neck, seen
+  /// from behind, has its centre 1.1 radii below, a bald one down to 1.9). Head radii.
+  double max_face_below_radii = 2.0;
   /// Weight of this frame's circle in the running one, in (0, 1] (1 = no smoothing): the
   /// foreground's edge noise moves a frame's circle by a pixel or so.
   double smoothing = 0.5;
   /// A frame's circle whose centre is farther than this from the running one's, or whose radius
   /// differs by more, as a fraction of the running radius, is an outlier (a hand's skin joining
   /// the head, a hole in the mask) and left out, unless it persists for max_outlier_frames
-  /// frames: then the head has moved, and the running circle restarts from it.
+  /// frames: then the head has moved, and the running circle restarts from it. A frame without
+  /// a circle keeps the running one for as many frames, then the head is lost.
   double max_jump_fraction = 0.25;
   int max_outlier_frames = 5;
   bool IsValid(std::string* error) const;
