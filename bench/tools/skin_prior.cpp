@@ -7,7 +7,7 @@
 // tones of the built-in presets (Fitzpatrick I..VI) with a small per-channel jitter, random
 // clothes, sleeves and hair, a random preset's body doing a random clip, a Kinect v1 at a
 // random distance, height and bearing, and random light (ambient and directional levels, the
-// light's direction and tint, the sensor's exposure). Each is rendered twice with identical
+// light's direction, its colour from cool to warm white, the sensor's exposure). Each is rendered twice with identical
 // everything except the skin colour (the second time a pure green marker); the pixels whose
 // exact colour differs, and which are pure marker in the second render, are skin (pixels that
 // changed but blend skin with something else are left out). Every
@@ -76,7 +76,11 @@ std::string ScenarioText(Random r, const Eigen::Vector3d& skin) {
   const double distance = r.Uniform(1.0, 4.0), height = r.Uniform(0.9, 1.9);
   const double bearing = r.Uniform(-0.5, 0.5);
   const double ambient = r.Uniform(0.1, 0.6), directional = r.Uniform(0.1, 1.0);
-  Eigen::Vector3d tint(r.Uniform(0.95, 1.05), r.Uniform(0.95, 1.05), r.Uniform(0.95, 1.05));
+  // The light's colour: from cool to warm white (a colour temperature's red-blue balance,
+  // about 3000 to 6500 K as a camera without white balance sees it), with a little jitter.
+  const double warmth = r.Uniform(-1.0, 1.0);
+  Eigen::Vector3d tint(1.0 + 0.15 * warmth, 1.0, 1.0 - 0.15 * warmth);
+  for (int c = 0; c < 3; ++c) tint[c] *= r.Uniform(0.97, 1.03);
   const Eigen::Vector3d to_light(r.Uniform(-1, 1), r.Uniform(0.2, 1.0), r.Uniform(-1, 1));
   std::ostringstream s;
   s << "fps: 15\nframes: 45\nseed: " << (r.NextU32() >> 1) << "\n"
