@@ -25,7 +25,7 @@
 //   - a match that fails is tried once more from a fresh template of the last frame, so that a
 //     worn-out template does not cost the frame's rotation.
 // The start: the paper assumes a face is first seen facing the camera and starts at yaw 0.
-// Here a new face track (or one unseen for longer than max_gap_s) starts once its face is seen
+// Here a new face track (or one missing for more than max_missed_frames) starts once its face is seen
 // nearly face-on, its left-right mirror symmetry axis near the head's centre, at the yaw that
 // axis gives (Options::start_face_on; false: at once, at 0). The same symmetry re-anchors the
 // accumulation whenever the face is seen face-on (Options::frontal_anchoring): a turn the LSM

@@ -39,7 +39,7 @@ bool Options::IsValid(std::string* error) const {
   if (!(reseed_min_area_fraction > 0.0 && reseed_min_area_fraction < 1.0)) {
     return fail("reseed_min_area_fraction must be in (0, 1)");
   }
-  if (!(max_gap_s >= 0.0)) return fail("max_gap_s must be >= 0");
+  if (max_missed_frames < 0) return fail("max_missed_frames must be >= 0");
   if (face_memory_frames < 0) return fail("face_memory_frames must be >= 0");
   if (!(breadth_weight >= 0.0 && breadth_weight <= 1.0)) return fail("breadth_weight must be in [0, 1]");
   if (!(frontal_min_symmetry > -1.0 && frontal_min_symmetry <= 1.0)) return fail("frontal_min_symmetry must be in (-1, 1]");
@@ -49,6 +49,7 @@ bool Options::IsValid(std::string* error) const {
   if (!(start_axis_tolerance_fraction >= 0.0 && start_axis_tolerance_fraction <= frontal_search_radius_fraction)) {
     return fail("start_axis_tolerance_fraction must be >= 0 and at most frontal_search_radius_fraction");
   }
+  if (!(start_timeout_s >= 0.0)) return fail("start_timeout_s must be >= 0");
   if (!(frontal_search_radius_fraction > 0.0 && frontal_search_radius_fraction < 1.0)) {
     return fail("frontal_search_radius_fraction must be in (0, 1)");
   }
@@ -72,6 +73,7 @@ std::vector<common::OptionField> Options::Fields() {
       {"reseed_min_area_fraction", "fraction", "re-seed once the patch's area shrinks below this fraction of its seed's", &reseed_min_area_fraction},
       {"start_face_on", "", "a new face starts once seen face-on, at its symmetry's yaw (false: at once, at 0)", &start_face_on},
       {"start_axis_tolerance_fraction", "head radii", "a start's symmetry axis at most this far from the head's centre", &start_axis_tolerance_fraction},
+      {"start_timeout_s", "s", "a face not seen face-on for this long starts anyway, at its symmetry axis's yaw", &start_timeout_s},
       {"frontal_anchoring", "", "reset the yaw where the face is seen face-on (mirror symmetric about the head's centre)", &frontal_anchoring},
       {"frontal_min_symmetry", "ZNCC", "face-on: the face's correlation with its mirror image at least this", &frontal_min_symmetry},
       {"frontal_axis_tolerance_fraction", "head radii", "face-on: the symmetry axis at most this far from the head's centre", &frontal_axis_tolerance_fraction},
@@ -80,7 +82,7 @@ std::vector<common::OptionField> Options::Fields() {
       {"patch_on_equator", "", "the sphere is centred at a template's seed height (false: at the head's)", &patch_on_equator},
       {"breadth_weight", "fraction", "the head sphere's radius: this much the track's narrowest silhouette, the rest this frame's", &breadth_weight},
       {"face_memory_frames", "frames", "a track a face this many frames stays one through other classes (0 = never)", &face_memory_frames},
-      {"max_gap_s", "s", "a face unseen for longer restarts its accumulation at 0", &max_gap_s},
+      {"max_missed_frames", "frames", "a face missing from more frames in a row starts again, as a new face", &max_missed_frames},
   };
   common::AppendOptionFields("lsm.", lsm.Fields(), &fields);
   common::AppendOptionFields("head.", head.Fields(), &fields);
@@ -163,23 +165,28 @@ const std::vector<FaceResult>& FaceTracker::Update(double time_s, const cv::Mat&
                                                    const std::vector<FaceObservation>& faces) {
   CV_Assert(bgr.type() == CV_8UC3 && foreground.type() == CV_8UC1 && bgr.size() == foreground.size());
   results_.clear();
+  // Frames each face has been missing for, this one included until it is seen in it.
+  for (Face& f : faces_) ++f.missed_frames;
   for (const FaceObservation& obs : faces) {
     auto it = std::find_if(faces_.begin(), faces_.end(), [&obs](const Face& f) { return f.track_id == obs.track_id; });
-    if (!obs.is_face && (it == faces_.end() || time_s - it->last_seen_s > options_.max_gap_s)) continue;
+    // Missing for more frames than max_missed_frames before this one: it turned unobserved.
+    const bool lost = it == faces_.end() || it->missed_frames - 1 > options_.max_missed_frames;
+    if (!obs.is_face && lost) continue;
     FaceResult& out = results_.emplace_back();
     out.is_face = obs.is_face;
-    if (it == faces_.end() || time_s - it->last_seen_s > options_.max_gap_s) {
-      // A new face, or one that turned unobserved: it starts facing the camera.
+    if (lost) {
+      // A new face, or one that turned unobserved: it starts (again) facing the camera.
       if (it == faces_.end()) it = faces_.insert(faces_.end(), Face{});
       *it = Face{};
       it->track_id = obs.track_id;
+      it->first_seen_s = time_s;
     }
-    it->last_seen_s = time_s;
+    it->missed_frames = 0;
     it->face_frames += obs.is_face ? 1 : 0;
     out.reported = obs.is_face || (options_.face_memory_frames > 0 && it->face_frames >= options_.face_memory_frames);
-    UpdateFace(&*it, obs, bgr, foreground, camera, T_world_camera, &out);
+    UpdateFace(&*it, obs, time_s, bgr, foreground, camera, T_world_camera, &out);
   }
-  std::erase_if(faces_, [&](const Face& f) { return time_s - f.last_seen_s > options_.max_gap_s; });
+  std::erase_if(faces_, [&](const Face& f) { return f.missed_frames > options_.max_missed_frames; });
   return results_;
 }
 
@@ -352,7 +359,8 @@ bool FaceTracker::MatchInto(const Face& face, const Template& tmpl, double row_o
   return true;
 }
 
-void FaceTracker::UpdateFace(Face* face, const FaceObservation& obs, const cv::Mat& bgr, const cv::Mat& foreground,
+void FaceTracker::UpdateFace(Face* face, const FaceObservation& obs, double time_s, const cv::Mat& bgr,
+                             const cv::Mat& foreground,
                              const common::CameraModel& camera, const Eigen::Isometry3d& T_world_camera,
                              FaceResult* out) {
   out->track_id = obs.track_id;
@@ -464,8 +472,11 @@ void FaceTracker::UpdateFace(Face* face, const FaceObservation& obs, const cv::M
                                          options_.frontal_search_radius_fraction, scratch_);
       const double r = face->head.radius_px;
       if (symmetry) out->symmetry_offset_px = symmetry->first, out->symmetry = symmetry->second;
-      if (!symmetry || symmetry->second < options_.frontal_min_symmetry ||
-          std::abs(symmetry->first) > options_.start_axis_tolerance_fraction * r) {
+      // Not face-on yet: wait, unless the face has waited start_timeout_s already; then the
+      // symmetry's axis, wherever it is, is the best guess there is.
+      const bool timed_out = symmetry && time_s - face->first_seen_s >= options_.start_timeout_s;
+      if (!timed_out && (!symmetry || symmetry->second < options_.frontal_min_symmetry ||
+                         std::abs(symmetry->first) > options_.start_axis_tolerance_fraction * r)) {
         SetFailure(common::Failure::kOther,
                    symmetry ? Fmt("not yet seen face-on (symmetry %.2f, axis %.1f px off the head's centre): its yaw "
                                   "is not known",

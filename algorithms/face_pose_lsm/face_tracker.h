@@ -64,13 +64,18 @@ struct Options {
   double reseed_min_area_fraction = 0.5;
   /// The start. The paper assumes a face is first seen facing the camera, and starts its
   /// accumulation at yaw 0 (start_face_on false). true: a new face track (or one unseen for
-  /// longer than max_gap_s) starts once its face is seen nearly face-on, its symmetry axis
+  /// more than max_missed_frames frames) starts once its face is seen nearly face-on, its symmetry axis
   /// (below) within start_axis_tolerance_fraction head radii of the head's centre (about 15
   /// deg), at the symmetry's yaw asin(offset / radius); until then its frames fail as
   /// "other" (not yet seen face-on). A face that appears turned away, or a track the skin
   /// tracker starts on the back of a head, then does not start at a yaw it does not have.
+  /// A face not seen face-on within start_timeout_s of its first frame starts anyway, at the
+  /// yaw of its best symmetry axis (a guess: the axis of a face turned far drifts no farther
+  /// than the search radius, about 20 deg), and the anchoring corrects it once the face turns
+  /// to the camera. Seconds.
   bool start_face_on = true;
   double start_axis_tolerance_fraction = 0.25;
+  double start_timeout_s = 1.0;
   /// Face-on anchoring. The accumulation drifts, and a turn it could not follow (the back of
   /// the head, a fast turn) leaves an offset that lasts. A face seen face-on is left-right
   /// mirror symmetric about the vertical through the head's centre: where the face's
@@ -108,9 +113,11 @@ struct Options {
   /// the hair). Tracks classified otherwise from the start are never faces. 0: a face only in
   /// the frames classified as one (followed, not reported, in the others).
   int face_memory_frames = 15;
-  /// A face unseen for longer than this has turned while nobody watched: it starts again, as a
-  /// new face (start_face_on). Seconds.
-  double max_gap_s = 0.25;
+  /// A face missing from more than this many frames in a row (the skin tracker lost it, or
+  /// called it a hand before face_memory_frames) has turned while nobody watched: when it comes
+  /// back it starts again, as a new face (start_face_on). Frames: the frame-to-frame match is
+  /// what breaks, whatever the frame rate.
+  int max_missed_frames = 3;
   bool IsValid(std::string* error) const;
   std::vector<common::OptionField> Fields();
 };
@@ -174,7 +181,8 @@ class FaceTracker {
  private:
   struct Face {
     int track_id = 0;
-    double last_seen_s = 0.0;
+    int missed_frames = 0;       ///< frames in a row it was not among the faces
+    double first_seen_s = 0.0;   ///< its (re)start
     int face_frames = 0;  ///< frames classified as a face
     bool accumulating = false;  ///< started: its yaw is known
     double yaw_rad = 0.0;
@@ -199,7 +207,7 @@ class FaceTracker {
     const Pyramid& previous_pyramid() const { return pyramids[1 - current]; }
   };
   // One face's frame; fills `out`.
-  void UpdateFace(Face* face, const FaceObservation& obs, const cv::Mat& bgr, const cv::Mat& foreground,
+  void UpdateFace(Face* face, const FaceObservation& obs, double time_s, const cv::Mat& bgr, const cv::Mat& foreground,
                   const common::CameraModel& camera, const Eigen::Isometry3d& T_world_camera, FaceResult* out);
   // A template for the face in `pyramid` (head outline `head`; foreground mask, or empty for
   // none), at a seed (Options::seed_at_texture), with its longitude and row offset; false with

@@ -84,7 +84,7 @@ void BM_FacePoseLsmUpdate(benchmark::State& state) {
   }
   face_pose_lsm::FaceTracker tracker{face_pose_lsm::Options{}};
   // Forward and back: 0, 1, ..., n - 1, n - 2, ..., 1, 0, 1, ... The clock runs on (times
-  // must increase); a face seen again within max_gap_s goes on.
+  // must increase), and the face is in every frame: it goes on.
   const int n = static_cast<int>(set.frames.size());
   std::int64_t step = 0, updates = 0, with_yaw = 0, iterations = 0;
   double time_s = 0.0;

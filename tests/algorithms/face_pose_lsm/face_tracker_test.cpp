@@ -157,15 +157,16 @@ TEST(FaceTrackerTest, FailuresAreReportedAndTheTrackGoesOn) {
   const FaceResult back = tracker.Update(2 / 15.0, bgr, mask, s.camera, s.T_world_camera, {Face(s)})[0];
   EXPECT_TRUE(back.has_yaw) << back.detail;
   EXPECT_FALSE(back.started);
-  // A face unseen for longer than max_gap_s starts again (at 0: the paper's assumption).
-  const FaceResult again = tracker.Update(2.0, bgr, mask, s.camera, s.T_world_camera, {Face(s)})[0];
+  // A face missing for more than max_missed_frames starts again (at 0: the paper's assumption).
+  for (int k = 0; k < 4; ++k) EXPECT_TRUE(tracker.Update((3 + k) / 15.0, bgr, mask, s.camera, s.T_world_camera, {}).empty());
+  const FaceResult again = tracker.Update(7 / 15.0, bgr, mask, s.camera, s.T_world_camera, {Face(s)})[0];
   EXPECT_TRUE(again.started);
   EXPECT_EQ(again.yaw_rad, 0.0);
   // A blob classified otherwise starts nothing.
   FaceObservation hand = Face(s);
   hand.track_id = 9;
   hand.is_face = false;
-  EXPECT_EQ(tracker.Update(2.1, bgr, mask, s.camera, s.T_world_camera, {hand}).size(), 0u);
+  EXPECT_EQ(tracker.Update(8 / 15.0, bgr, mask, s.camera, s.T_world_camera, {hand}).size(), 0u);
 }
 
 TEST(FaceTrackerTest, OptionsAreCheckedAndNamed) {
