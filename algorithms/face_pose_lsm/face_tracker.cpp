@@ -68,7 +68,7 @@ std::vector<common::OptionField> Options::Fields() {
       {"seed_viewing_angle_deg", "deg", "a textured seed lies within this of face-on", &seed_viewing_angle_deg},
       {"retry_failed_matches", "", "a failed match retries once from a fresh template of the last frame", &retry_failed_matches},
       {"patch_inside_fraction", "head radii", "a textured patch keeps its corners this far inside the head's outline", &patch_inside_fraction},
-      {"reseed_viewing_angle_deg", "deg", "re-seed the template at the face once its patch is seen this far from face-on", &reseed_viewing_angle_deg},
+      {"reseed_viewing_angle_deg", "deg", "re-seed the template once its patch's centre is seen this far from face-on", &reseed_viewing_angle_deg},
       {"reseed_offset_face_sd", "face sd", "re-seed once the patch is this far from the face blob's centre", &reseed_offset_face_sd},
       {"reseed_min_area_fraction", "fraction", "re-seed once the patch's area shrinks below this fraction of its seed's", &reseed_min_area_fraction},
       {"start_face_on", "", "a new face starts once seen face-on, at its symmetry's yaw (false: at once, at 0)", &start_face_on},

@@ -30,7 +30,7 @@ bool HeadCircleOptions::IsValid(std::string* error) const {
 std::vector<common::OptionField> HeadCircleOptions::Fields() {
   return {
       {"gap_px", "px", "the head's top is the first foreground run this long down a column", &gap_px},
-      {"close_radius_px", "px", "radius of the closing of the head's mask before its holes are filled", &close_radius_px},
+      {"close_radius_px", "px", "radius of the closing of the head's mask before it is read", &close_radius_px},
       {"equator_tolerance_px", "px", "rows this close to the widest silhouette row make the equator", &equator_tolerance_px},
       {"neck_fraction", "fraction", "the silhouette narrowing below this fraction of the widest ends the head", &neck_fraction},
       {"min_radius_face_sd", "face sd", "smallest head radius, in face blob standard deviations", &min_radius_face_sd},
