@@ -308,7 +308,10 @@ bool FaceTracker::SeedIn(const Face& face, const Pyramid& pyramid, const cv::Mat
     if (!best) best = BestTexturedCentre(pyramid, foreground, head.centre_px, radius, 1e9, h, scratch_);
     if (best) centre = *best;
   }
-  *row_offset_px = options_.patch_on_equator ? centre.y() - head.centre_px.y() : 0.0;
+  // A face blob's centre is the mouth or the chin, below the skull's outline: its sphere is
+  // centred at its height whatever patch_on_equator says.
+  const bool on_equator = options_.patch_on_equator || !options_.seed_at_texture;
+  *row_offset_px = on_equator ? centre.y() - head.centre_px.y() : 0.0;
   const auto sphere = SphereAt(face, head, *row_offset_px, camera, T_world_camera);
   if (!sphere) {
     SetFailure(common::Failure::kTooFewPoints, "the head's outline has no sphere behind it", out);

@@ -94,9 +94,10 @@ struct Options {
   /// or at the height of the template's seed, so that the patch is on its equator (true): a
   /// head turns about a vertical axis, and its face below the skull is no nearer that axis
   /// than the skull's widest part, as a sphere would have it. It matters for seeds far from
-  /// the head's centre (the face blob's, seed_at_texture false, a chin at 60 deg latitude); the
-  /// textured seeds lie near it, and there the plain sphere is as good (within a frame of the
-  /// paper's head-turning scenes either way) and exact for a sphere.
+  /// the head's centre: the face blob's (seed_at_texture false) is the mouth or the chin, at
+  /// 60 deg latitude or below the skull's outline altogether, and is always on its equator.
+  /// The textured seeds lie near the head's centre, and there the plain sphere is as good
+  /// (within a frame of the paper's head-turning scenes either way) and exact for a sphere.
   bool patch_on_equator = false;
   /// The sphere's radius: breadth_weight times the head's breadth (the narrowest silhouette
   /// of the track, seen face-on or from behind) plus the rest times this frame's silhouette.
