@@ -11,7 +11,7 @@ scenarios:
   - ci_four_people.yaml
   - ci_bartender.yaml
   - ci_head_turning.yaml
-estimators: [floor_centroid, torso_pca, kinect_skeleton, openpose_body25, skin_tracker]
+estimators: [floor_centroid, torso_pca, kinect_skeleton, openpose_body25, skin_tracker, face_pose_lsm]
 check:
   # Results are deterministic: on the same binary and Mesa nothing moves. These tolerances
   # allow rounding and small, deliberate changes; a larger change must rewrite the baseline
@@ -103,6 +103,18 @@ check:
     # (ci_head_turning's right hand hangs below the image: 0 %, held by the baseline alone.)
     skin_tracker/blobs.identity_switches: {max: 90}                      # [35]
     skin_tracker/blobs.identity_switches_per_person_minute: {max: 110}   # [44.9]
+    # face_pose_lsm (paper 002's head yaw, on skin_tracker's faces) on the same two. The
+    # success-by-angle figures (head_yaw.success_LLL_UUU_percent) are held by the baseline.
+    face_pose_lsm/detection.dp_percent: {min: 50}                        # [71.0 %, bartender]
+    face_pose_lsm/detection.false_detections: {max: 40}                  # [10 people]
+    face_pose_lsm/tracking.mota_percent: {min: 40}                       # [69.5 %]
+    face_pose_lsm/head_yaw.dp_percent: {min: 50}                         # [71.0 %]
+    face_pose_lsm/head_yaw.success_percent: {min: 40}                    # [57.6 %, bartender]
+    ci_head_turning/face_pose_lsm/head_yaw.success_percent: {min: 85}    # [98.7 %; the issue: 90 up to 60 deg]
+    face_pose_lsm/head_yaw.mean_error_deg: {max: 20}                     # [9.3 deg]
+    face_pose_lsm/head_yaw.median_error_deg: {max: 10}                   # [3.5 deg]
+    face_pose_lsm/head_yaw.std_error_deg: {max: 30}                      # [16.3 deg]
+    face_pose_lsm/head_yaw.max_error_deg: {max: 90}                      # [49.9 deg]
   # CI machines are shared and noisy: speed fails only when an estimator's cost relative to
   # the reference workload measured in the same run doubles.
   speed_tolerance_ratio: 2.0

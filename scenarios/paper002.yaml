@@ -22,4 +22,4 @@ scenarios:
   - paper002/head_turning_normal.yaml
   - paper002/head_turning_low_light.yaml
   - paper002/attention_seeking.yaml
-estimators: [skin_tracker]
+estimators: [skin_tracker, face_pose_lsm]
