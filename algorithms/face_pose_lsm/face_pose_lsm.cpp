@@ -8,13 +8,7 @@ FacePoseLsmEstimator::FacePoseLsmEstimator(const Options& options) : DescribedEs
 
 void FacePoseLsmEstimator::Reset(const common::Background& background) {
   cameras_.clear();
-  empty_frames_.clear();
-  for (const std::vector<common::CameraObservation>& frames : background.cameras) {
-    std::vector<cv::Mat>& images = empty_frames_.emplace_back();
-    for (const common::CameraObservation& f : frames) {
-      if (!f.bgr.empty() && f.bgr.type() == CV_8UC3) images.push_back(f.bgr);
-    }
-  }
+  empty_frames_ = skin_tracker::EmptyColourFrames(background);
 }
 
 common::Estimate FacePoseLsmEstimator::Process(const common::Observation& observation) {

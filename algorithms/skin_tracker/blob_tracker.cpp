@@ -321,7 +321,6 @@ BlobTrack BlobTracker::NewTrack(const std::vector<cv::Point>& pixels, int blob, 
   const double r = options_.measurement_sigma_px * options_.measurement_sigma_px;
   const double v = options_.initial_speed_sigma_px_s * options_.initial_speed_sigma_px_s;
   t.covariance = Eigen::Vector4d(r, r, v, v).asDiagonal();
-  t.first_seen_s = time_s;
   Resample(options_.hypotheses_per_track, &t);
   t.frames_seen = 1;
   t.last_seen_s = time_s;

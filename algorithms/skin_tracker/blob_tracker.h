@@ -134,7 +134,6 @@ struct BlobTrack {
   /// none).
   int merge_partner_id = 0;
   double merge_since_s = 0.0;
-  double first_seen_s = 0.0;
   double last_seen_s = 0.0;
   bool Seen() const { return !pixels.empty(); }
   Eigen::Vector2d Centre() const { return state.head<2>(); }

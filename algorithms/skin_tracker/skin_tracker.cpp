@@ -202,15 +202,20 @@ const SkinFrame& SkinTracker::Process(double time_s, const cv::Mat& bgr) {
 
 SkinTrackerEstimator::SkinTrackerEstimator(const Options& options) : DescribedEstimator(options) {}
 
-void SkinTrackerEstimator::Reset(const common::Background& background) {
-  trackers_.clear();
-  empty_frames_.clear();
+std::vector<std::vector<cv::Mat>> EmptyColourFrames(const common::Background& background) {
+  std::vector<std::vector<cv::Mat>> out;
   for (const std::vector<common::CameraObservation>& frames : background.cameras) {
-    std::vector<cv::Mat>& images = empty_frames_.emplace_back();
+    std::vector<cv::Mat>& images = out.emplace_back();
     for (const common::CameraObservation& f : frames) {
       if (!f.bgr.empty() && f.bgr.type() == CV_8UC3) images.push_back(f.bgr);
     }
   }
+  return out;
+}
+
+void SkinTrackerEstimator::Reset(const common::Background& background) {
+  trackers_.clear();
+  empty_frames_ = EmptyColourFrames(background);
 }
 
 common::Estimate SkinTrackerEstimator::Process(const common::Observation& observation) {

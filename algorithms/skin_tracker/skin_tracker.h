@@ -97,6 +97,10 @@ class SkinTracker {
   ColourTable foreground_counts_{}, face_counts_{};
 };
 
+/// Each camera's empty-scene colour images (CV_8UC3), by camera index: what SkinTracker::Reset
+/// takes. Shallow copies of background's images, valid as long as they are.
+std::vector<std::vector<cv::Mat>> EmptyColourFrames(const common::Background& background);
+
 /// Where a hand is in its blob (pixels): the centroid of the pixels beyond one standard
 /// deviation along the blob's major axis, on the end farther from `chest_px` (or the lower end
 /// without one). A hand with its bare forearm is a rod, and the hand is its end away from the
