@@ -59,13 +59,6 @@ int ArgMax(const Belief& b) {
 
 }  // namespace
 
-double Diameter(const BlobTrack& track) {
-  // The disc of the blob's area; while coasting the last shape's ellipse stands in for it.
-  const double area = track.Seen() ? static_cast<double>(track.pixels.size())
-                                   : 4.0 * std::numbers::pi * std::sqrt(std::max(track.shape_cov_px2.determinant(), 1e-6));
-  return std::max(1.0, 2.0 * std::sqrt(area / std::numbers::pi));
-}
-
 bool BlobClassifierOptions::IsValid(std::string* error) const {
   auto fail = [&](const char* what) {
     if (error) *error = what;
@@ -131,8 +124,7 @@ void BlobClassifier::Update(const std::vector<BlobTrack>& tracks) {
     if (!t.Seen()) continue;
     Features& f = features[i];
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(t.shape_cov_px2);
-    const double minor = std::max(eig.eigenvalues()(0), 1e-6), major = std::max(eig.eigenvalues()(1), minor);
-    f.elongation = std::sqrt(major / minor);
+    f.elongation = Elongation(t);
     const Eigen::Vector2d axis = eig.eigenvectors().col(1);
     f.tilt_deg = std::acos(std::min(1.0, std::abs(axis.y()))) * 180.0 / std::numbers::pi;
     const double diameter = Diameter(t);

@@ -86,7 +86,5 @@ class BlobClassifier {
   std::map<int, Belief> beliefs_;  ///< ordered: iteration is deterministic
 };
 
-/// A blob's diameter, pixels: that of the disc of its area (at least 1).
-double Diameter(const BlobTrack& track);
 
 }  // namespace posebench::skin_tracker

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <opencv2/imgproc.hpp>
 
@@ -100,6 +102,18 @@ void DetectBlobs(const cv::Mat& probability, const BlobDetectionOptions& options
       if (b >= 0) out->pixels[static_cast<std::size_t>(next[static_cast<std::size_t>(b)]++)] = cv::Point(x, y);
     }
   }
+}
+
+double Diameter(const BlobTrack& track) {
+  const double area = track.Seen() ? static_cast<double>(track.pixels.size())
+                                   : 4.0 * std::numbers::pi * std::sqrt(std::max(track.shape_cov_px2.determinant(), 1e-6));
+  return std::max(1.0, 2.0 * std::sqrt(area / std::numbers::pi));
+}
+
+double Elongation(const BlobTrack& track) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(track.shape_cov_px2);
+  const double minor = std::max(eig.eigenvalues()(0), 1e-6), major = std::max(eig.eigenvalues()(1), minor);
+  return std::sqrt(major / minor);
 }
 
 void PixelMoments(const std::vector<cv::Point>& pixels, Eigen::Vector2d* mean, Eigen::Matrix2d* cov) {
@@ -286,8 +300,7 @@ void BlobTracker::MergeTogether(double time_s, const std::function<bool(const Bl
       continue;
     }
     BlobTrack& p = tracks_[static_cast<std::size_t>(partner)];
-    const double diameter = 2.0 * std::sqrt(static_cast<double>(t.pixels.size()) / 3.14159265358979);
-    const bool together = (t.Velocity() - p.Velocity()).norm() < options_.merge_max_relative_speed * diameter;
+    const bool together = (t.Velocity() - p.Velocity()).norm() < options_.merge_max_relative_speed * Diameter(t);
     if (!together || t.merge_partner_id != p.id) {
       t.merge_partner_id = together ? p.id : 0;
       t.merge_since_s = time_s;

@@ -171,6 +171,12 @@ class BlobTracker {
   cv::Mat splat_;         ///< CV_32F scratch
 };
 
+/// A blob's diameter, pixels: that of the disc of its area (at least 1); while it coasts, that of
+/// its last shape's ellipse.
+double Diameter(const BlobTrack& track);
+/// A blob's elongation: the square root of its shape ellipse's axis ratio (1 = round).
+double Elongation(const BlobTrack& track);
+
 /// Mean and covariance of pixel positions (px, px^2); covariance floored at 1/12 px^2 per axis
 /// (a pixel's own extent).
 void PixelMoments(const std::vector<cv::Point>& pixels, Eigen::Vector2d* mean, Eigen::Matrix2d* cov);

@@ -191,9 +191,7 @@ const SkinFrame& SkinTracker::Process(double time_s, const cv::Mat& bgr) {
         chest = ChestBelow(tracks[static_cast<std::size_t>(face)]);
         chest_px = &chest;
       }
-      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(t.shape_cov_px2);
-      const double elongation = std::sqrt(std::max(eig.eigenvalues()(1), 1e-9) / std::max(eig.eigenvalues()(0), 1e-9));
-      if (elongation > options_.forearm_elongation) b.centre_px = HandCentre(t, chest_px);
+      if (Elongation(t) > options_.forearm_elongation) b.centre_px = HandCentre(t, chest_px);
     }
     frame_.blobs.push_back(b);
   }

@@ -83,8 +83,12 @@ TEST(BlobTrackerTest, TracksKeepTheirIdentityThroughAMergeAndSplit) {
   EXPECT_GE(merged_frames, 5);  // the scene really merges
   // The Kalman velocity of the hand is its speed, 150 px / s to the right.
   for (const BlobTrack& t : tracker.tracks()) {
-    if (t.id == hand_id) EXPECT_NEAR(t.Velocity().x(), 150.0, 25.0);
-    if (t.id == face_id) EXPECT_LT(t.Velocity().norm(), 25.0);
+    if (t.id == hand_id) {
+      EXPECT_NEAR(t.Velocity().x(), 150.0, 25.0);
+    }
+    if (t.id == face_id) {
+      EXPECT_LT(t.Velocity().norm(), 25.0);
+    }
   }
 }
 
@@ -139,7 +143,9 @@ std::vector<BlobTrack> TwoPiecesMovingTogether(
     DetectBlobs(p, detection, &blobs);
     tracker.Track(f / kFps, blobs);
     tracker.MergeTogether(f / kFps, keep_apart);
-    if (f == 0) EXPECT_EQ(tracker.tracks().size(), 2u);
+    if (f == 0) {
+      EXPECT_EQ(tracker.tracks().size(), 2u);
+    }
   }
   return tracker.tracks();
 }
