@@ -247,6 +247,8 @@ bool SequenceScorer::Add(int frame_index, const std::optional<common::Estimate>&
         f.blobs->push_back({b.track_id, b.blob_class, b.centre_px, b.camera_index});
       }
     }
+    f.blobs_matched = static_cast<int>(
+        blob_matcher_.Next(f.blobs_truth, f.blobs ? *f.blobs : std::vector<metrics::EstimatedBlob>{}).size());
   }
   frames_.push_back(std::move(f));
   return true;
@@ -569,7 +571,7 @@ nlohmann::json SequenceScorer::FrameJson(int index) const {
   if (f.identity_switches > 0) j["identity_switches"] = f.identity_switches;
   if (common::Has(outputs_, Output::kBlobs)) {
     j["blobs_true"] = f.blobs_truth.size();
-    if (f.blobs) j["blobs_matched"] = metrics::MatchBlobs(f.blobs_truth, *f.blobs).size();
+    if (f.blobs) j["blobs_matched"] = f.blobs_matched;
   }
   return j;
 }

@@ -167,6 +167,7 @@ class SequenceScorer {
     int identity_switches = 0;
     std::vector<metrics::TrueBlob> blobs_truth;  ///< every person's, in every camera
     std::optional<std::vector<metrics::EstimatedBlob>> blobs;  ///< nullopt without an estimate
+    int blobs_matched = 0;  ///< by blob_matcher_, in frame order (as the summary matches)
   };
   /// The gate-relative distance of estimate e from true person p (people_tracking.h).
   double MatchDistance(const common::PersonEstimate& e, const sim::PersonTruth& p,
@@ -178,6 +179,7 @@ class SequenceScorer {
   ScoringOptions options_;
   std::vector<Frame> frames_;
   metrics::PeopleTrackingScorer tracking_;
+  metrics::SequenceBlobMatcher blob_matcher_;
 };
 
 /// The name of paper 002's head-yaw success figure for the bin [lower, upper) of |true yaw|,

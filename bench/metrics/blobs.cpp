@@ -7,7 +7,8 @@
 namespace posebench::bench::metrics {
 
 std::vector<BlobMatch> MatchBlobs(const std::vector<TrueBlob>& truth,
-                                  const std::vector<EstimatedBlob>& estimated) {
+                                  const std::vector<EstimatedBlob>& estimated,
+                                  const std::map<int, int>* last_track_of_true_id) {
   struct Candidate {
     double distance_sq;
     int t, e;
@@ -24,16 +25,40 @@ std::vector<BlobMatch> MatchBlobs(const std::vector<TrueBlob>& truth,
       if (inside) candidates.push_back({(c - box_centre).squaredNorm(), t, e});
     }
   }
+  std::vector<bool> t_used(truth.size(), false), e_used(estimated.size(), false);
+  std::vector<BlobMatch> matches;
+  if (last_track_of_true_id != nullptr && !last_track_of_true_id->empty()) {
+    // Kept correspondences first, in true-blob order (candidates are in it still).
+    for (const Candidate& c : candidates) {
+      if (t_used[c.t] || e_used[c.e]) continue;
+      const auto it = last_track_of_true_id->find(truth[c.t].id);
+      if (it == last_track_of_true_id->end() || it->second != estimated[c.e].track_id) continue;
+      t_used[c.t] = true;
+      e_used[c.e] = true;
+      matches.push_back({c.t, c.e});
+    }
+  }
   std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
     return std::tie(a.distance_sq, a.t, a.e) < std::tie(b.distance_sq, b.t, b.e);
   });
-  std::vector<bool> t_used(truth.size(), false), e_used(estimated.size(), false);
-  std::vector<BlobMatch> matches;
   for (const Candidate& c : candidates) {
     if (t_used[c.t] || e_used[c.e]) continue;
     t_used[c.t] = true;
     e_used[c.e] = true;
     matches.push_back({c.t, c.e});
+  }
+  return matches;
+}
+
+std::vector<BlobMatch> SequenceBlobMatcher::Next(const std::vector<TrueBlob>& truth,
+                                                  const std::vector<EstimatedBlob>& estimated) {
+  std::vector<BlobMatch> matches = MatchBlobs(truth, estimated, &last_track_of_true_id_);
+  for (const BlobMatch& m : matches) {
+    const int true_id = truth[m.truth_index].id;
+    const int track_id = estimated[m.estimate_index].track_id;
+    const auto it = last_track_of_true_id_.find(true_id);
+    if (it != last_track_of_true_id_.end() && it->second != track_id) ++identity_switches_;
+    last_track_of_true_id_[true_id] = track_id;
   }
   return matches;
 }
@@ -44,7 +69,7 @@ BlobTrackingSummary BlobTracking(
   POSEBENCH_METRICS_CHECK(estimated.size() == truth.size());
   BlobTrackingSummary s;
   s.frames_total = static_cast<int>(truth.size());
-  std::map<int, int> last_track_of_true_id;  // ordered: no unordered iteration anywhere
+  SequenceBlobMatcher matcher;
   for (std::size_t f = 0; f < truth.size(); ++f) {
     const std::vector<TrueBlob>& tf = truth[f];
     for (std::size_t i = 0; i < tf.size(); ++i) {
@@ -52,11 +77,14 @@ BlobTrackingSummary BlobTracking(
       ++s.true_blobs_per_class[static_cast<int>(tf[i].blob_class)];
     }
     s.true_blobs += static_cast<int>(tf.size());
+    s.matched_per_frame.push_back(0);
     if (!estimated[f]) continue;
     ++s.frames_with_estimate;
     const std::vector<EstimatedBlob>& ef = *estimated[f];
     s.estimated_blobs += static_cast<int>(ef.size());
-    for (const BlobMatch& m : MatchBlobs(tf, ef)) {
+    const std::vector<BlobMatch> matches = matcher.Next(tf, ef);
+    s.matched_per_frame.back() = static_cast<int>(matches.size());
+    for (const BlobMatch& m : matches) {
       const TrueBlob& tb = tf[m.truth_index];
       const EstimatedBlob& eb = ef[m.estimate_index];
       const int tc = static_cast<int>(tb.blob_class);
@@ -65,11 +93,9 @@ BlobTrackingSummary BlobTracking(
       ++s.matched_per_class[tc];
       ++s.confusion[tc][ec];
       s.correctly_classified += tc == ec ? 1 : 0;
-      const auto it = last_track_of_true_id.find(tb.id);
-      if (it != last_track_of_true_id.end() && it->second != eb.track_id) ++s.identity_switches;
-      last_track_of_true_id[tb.id] = eb.track_id;
     }
   }
+  s.identity_switches = matcher.identity_switches();
   s.missed = s.true_blobs - s.matched;
   s.false_positives = s.estimated_blobs - s.matched;
   s.detection_rate_percent = Percent(s.matched, s.true_blobs);

@@ -8,7 +8,12 @@
 //   - Matching per frame: an estimated blob can match a true blob of the same camera when its
 //     centre lies in the true blob's box (inclusive). Every camera the estimator was given is
 //     scored, so naming a camera that shows nobody hides no missed blob. The skin tracker reports blob centres (ellipse centres), not
-//     boxes, so centre-in-box is used rather than IoU. Candidate pairs are taken greedily by
+//     boxes, so centre-in-box is used rather than IoU. First, as CLEAR MOT's first step, a true
+//     blob keeps the track it was last matched to while that track's centre is still in its
+//     box (posebench takes the last match, not only the previous frame's, so a blob missed for
+//     a frame does not lose its track to a neighbour); without it, two tracks inside one box
+//     (a hand passing over the face) would trade the box every frame and count a switch each
+//     time. Then the remaining candidate pairs are taken greedily by
 //     increasing squared distance from the estimated centre to the box centre, ties by true
 //     blob index then estimated blob index; each blob is matched at most once. Deterministic.
 //   - Detection rate (recall) = matched / true blobs over all frames; a frame without an
@@ -20,6 +25,7 @@
 #pragma once
 
 #include <array>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -57,8 +63,26 @@ struct BlobMatch {
 };
 
 /// One frame's matching (see the file comment), in the order the pairs were taken.
+/// last_track_of_true_id: the track each true id was last matched to (CLEAR MOT's kept
+/// correspondences); nullptr or empty for none.
 std::vector<BlobMatch> MatchBlobs(const std::vector<TrueBlob>& truth,
-                                  const std::vector<EstimatedBlob>& estimated);
+                                  const std::vector<EstimatedBlob>& estimated,
+                                  const std::map<int, int>* last_track_of_true_id = nullptr);
+
+/// MatchBlobs over a sequence, frame by frame in order, keeping each true id's last track
+/// (what the identity switches and the kept correspondences are judged by).
+class SequenceBlobMatcher {
+ public:
+  /// The next frame's matching; a frame without an estimate passes an empty list.
+  std::vector<BlobMatch> Next(const std::vector<TrueBlob>& truth,
+                              const std::vector<EstimatedBlob>& estimated);
+  /// Identity switches so far: a true id matched to a track other than its last.
+  int identity_switches() const { return identity_switches_; }
+
+ private:
+  std::map<int, int> last_track_of_true_id_;  // ordered: no unordered iteration anywhere
+  int identity_switches_ = 0;
+};
 
 struct BlobTrackingSummary {
   int frames_total = 0;
@@ -79,6 +103,8 @@ struct BlobTrackingSummary {
   std::array<int, kNumBlobClasses> matched_per_class{};
   std::array<double, kNumBlobClasses> detection_rate_per_class_percent{kNaN, kNaN, kNaN};
   int identity_switches = 0;
+  /// Matched true blobs per frame (0 in a frame without an estimate).
+  std::vector<int> matched_per_frame;
 };
 
 /// Blob detection, classification and identity figures over a sequence (see the file

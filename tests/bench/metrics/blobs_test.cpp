@@ -105,6 +105,28 @@ TEST(MetricsBlobs, GapDoesNotResetIdentity) {
   EXPECT_EQ(s.matched, 3);
 }
 
+TEST(MetricsBlobs, KeptCorrespondenceOutranksANearerTrack) {
+  // CLEAR MOT's first step: the face keeps track 100 while 100's centre is still in its box,
+  // though a hand track (200) passing over the face comes nearer the box centre; when 100
+  // leaves the box the face takes 200 (one switch), and keeps it when 100 comes back.
+  const TrueBlob a = Box(1, C::kFace, 0, 0, 10, 10);
+  const BlobTrackingSummary s = BlobTracking(
+      {std::vector<EstimatedBlob>{At(100, C::kFace, 4, 4)},
+       std::vector<EstimatedBlob>{At(200, C::kRightHand, 5, 5), At(100, C::kFace, 8, 8)},
+       std::vector<EstimatedBlob>{At(100, C::kFace, 9, 9), At(200, C::kRightHand, 5, 5)},
+       std::vector<EstimatedBlob>{At(100, C::kFace, 12, 12), At(200, C::kRightHand, 5, 5)},
+       std::vector<EstimatedBlob>{At(100, C::kFace, 5, 5), At(200, C::kRightHand, 6, 6)}},
+      {{a}, {a}, {a}, {a}, {a}});
+  EXPECT_EQ(s.identity_switches, 1);
+  EXPECT_EQ(s.matched, 5);
+  EXPECT_EQ(s.correctly_classified, 3);  // f0-f2 with 100; f3-f4 with the hand track
+  EXPECT_EQ(s.matched_per_frame, (std::vector<int>{1, 1, 1, 1, 1}));
+  // Without the history the nearest track wins, frame by frame.
+  const auto greedy = MatchBlobs({a}, {At(200, C::kRightHand, 5, 5), At(100, C::kFace, 8, 8)});
+  ASSERT_EQ(greedy.size(), 1u);
+  EXPECT_EQ(greedy[0].estimate_index, 0);
+}
+
 TEST(MetricsBlobs, EmptyIsNaN) {
   const BlobTrackingSummary s = BlobTracking({}, {});
   EXPECT_EQ(s.frames_total, 0);
