@@ -10,6 +10,9 @@ target_link_libraries(posebench PRIVATE posebench_bench)
 # posebench_skin_prior: paper 002's skin prior, algorithms/skin_tracker/skin_prior_table.inc.
 add_executable(posebench_skin_prior tools/skin_prior.cpp)
 target_link_libraries(posebench_skin_prior PRIVATE posebench_sim)
+# posebench_object_colours: paper 002's object colour classes, algorithms/skin_tracker/object_colour_table.inc.
+add_executable(posebench_object_colours tools/object_colours.cpp)
+target_link_libraries(posebench_object_colours PRIVATE posebench_sim posebench_skin_tracker)
 
 if(POSEBENCH_BUILD_BENCH)
   find_package(benchmark REQUIRED)
