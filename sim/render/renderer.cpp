@@ -145,7 +145,8 @@ struct GpuMesh {
   std::vector<int> joints;
 };
 
-// Colour (RGBA8), labels (RG8UI: part, person) and depth (32-bit float) render buffers.
+// Colour (RGBA8: sRGB colour, alpha the object id), labels (RG8UI: part, person) and depth
+// (32-bit float) render buffers.
 struct RenderTarget {
   int width = 0, height = 0;
   GlName fbo, color, labels, depth;
@@ -197,16 +198,19 @@ Eigen::Matrix4d ProjectionFromK(const PinholeView& v, double n, double f, bool r
   return p;
 }
 
-// RGBA -> BGR and (part, person) pairs -> two planes, 16 pixels at a time where OpenCV's
-// universal intrinsics exist (SSE2 on every x86-64), byte for byte the same as the tail loop.
+// RGBA -> BGR and the object plane (alpha), and (part, person) pairs -> two planes, 16 pixels
+// at a time where OpenCV's universal intrinsics exist (SSE2 on every x86-64), byte for byte the
+// same as the tail loop.
 void SplitColorAndLabels(const std::uint8_t* rgba, const std::uint8_t* labels, std::size_t count,
-                         std::uint8_t* bgr, std::uint8_t* part, std::uint8_t* person) {
+                         std::uint8_t* bgr, std::uint8_t* part, std::uint8_t* person,
+                         std::uint8_t* object) {
   std::size_t i = 0;
 #if CV_SIMD128
   for (; i + 16 <= count; i += 16) {
     cv::v_uint8x16 r, g, b, a, p, q;
     cv::v_load_deinterleave(rgba + 4 * i, r, g, b, a);
     cv::v_store_interleave(bgr + 3 * i, b, g, r);
+    cv::v_store(object + i, a);
     cv::v_load_deinterleave(labels + 2 * i, p, q);
     cv::v_store(part + i, p);
     cv::v_store(person + i, q);
@@ -216,6 +220,7 @@ void SplitColorAndLabels(const std::uint8_t* rgba, const std::uint8_t* labels, s
     bgr[3 * i] = rgba[4 * i + 2];
     bgr[3 * i + 1] = rgba[4 * i + 1];
     bgr[3 * i + 2] = rgba[4 * i];
+    object[i] = rgba[4 * i + 3];
     part[i] = labels[2 * i];
     person[i] = labels[2 * i + 1];
   }
@@ -315,6 +320,7 @@ class GlRenderer final : public Renderer {
         m.directional = gl_.GetUniformLocation(mp, "u_directional");
         m.dir_to_light = gl_.GetUniformLocation(mp, "u_dir_to_light");
         m.person = gl_.GetUniformLocation(mp, "u_person");
+        m.object = gl_.GetUniformLocation(mp, "u_object");
         gl_.UseProgram(mp);
         if (textured) gl_.Uniform1i(gl_.GetUniformLocation(mp, "u_texture"), 0);
         if (options_.shadows) gl_.Uniform1i(gl_.GetUniformLocation(mp, "u_shadow_map"), 1);
@@ -485,7 +491,7 @@ class GlRenderer final : public Renderer {
     gl_.BindFramebuffer(GL_FRAMEBUFFER, target_.fbo.get());
     gl_.Disable(GL_SCISSOR_TEST);
     gl_.Viewport(0, 0, lut.atlas_width_px, lut.atlas_height_px);
-    const float black[4] = {0, 0, 0, 1};
+    const float black[4] = {0, 0, 0, 0};  // alpha: object id 0
     const GLuint zero_labels[4] = {0, 0, 0, 0};
     const float clear_depth = reversed_z_ ? 0.0f : 1.0f;
     gl_.DepthMask(GL_TRUE);
@@ -546,6 +552,7 @@ class GlRenderer final : public Renderer {
         }
         SetBones(item, mesh, main_[program].bones);
         gl_.Uniform1ui(main_[program].person, item.person_id);
+        gl_.Uniform1ui(main_[program].object, item.object_id);
         if (textured) gl_.BindTexture(GL_TEXTURE_2D, mesh.texture.get());
         gl_.BindVertexArray(mesh.vao.get());
         gl_.DrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
@@ -937,6 +944,8 @@ class GlRenderer final : public Renderer {
     out->part_id.setTo(0);
     out->person_id.create(h, w, CV_8U);
     out->person_id.setTo(0);
+    out->object_id.create(h, w, CV_8U);
+    out->object_id.setTo(0);
   }
 
   void ReadBack(const CameraLut& lut, RenderedFrame* out) {
@@ -946,6 +955,7 @@ class GlRenderer final : public Renderer {
     out->depth_m.create(h, w, CV_32F);
     out->part_id.create(h, w, CV_8U);
     out->person_id.create(h, w, CV_8U);
+    out->object_id.create(h, w, CV_8U);
     rgba_.create(ah, aw, CV_8UC4);
     labels_.create(ah, aw, CV_8UC2);
     const bool direct = lut.direct;
@@ -971,7 +981,7 @@ class GlRenderer final : public Renderer {
       // pool, which competes with the renderer on the other core.
       const std::size_t count = static_cast<std::size_t>(w) * h;
       SplitColorAndLabels(rgba_.data, labels_.data, count, out->bgr.data, out->part_id.data,
-                          out->person_id.data);
+                          out->person_id.data, out->object_id.data);
       float* z = out->depth_m.ptr<float>();
       // The background is exactly the clear value, so an integer mask on the bits replaces a
       // float compare; without it GCC (trapping math) keeps a branch and does not vectorise.
@@ -995,13 +1005,14 @@ class GlRenderer final : public Renderer {
     std::uint8_t* bgr = out->bgr.data;
     std::uint8_t* part = out->part_id.data;
     std::uint8_t* person = out->person_id.data;
+    std::uint8_t* object = out->object_id.data;
     float* z = out->depth_m.ptr<float>();
     const std::size_t count = static_cast<std::size_t>(w) * h;
     for (std::size_t i = 0; i < count; ++i) {
       const std::int32_t s = src[i];
       if (s < 0) {
         bgr[3 * i] = bgr[3 * i + 1] = bgr[3 * i + 2] = 0;
-        part[i] = person[i] = 0;
+        part[i] = person[i] = object[i] = 0;
         z[i] = 0.0f;
         continue;
       }
@@ -1009,6 +1020,7 @@ class GlRenderer final : public Renderer {
       bgr[3 * i] = c[2];
       bgr[3 * i + 1] = c[1];
       bgr[3 * i + 2] = c[0];
+      object[i] = c[3];
       part[i] = lab[2 * static_cast<std::size_t>(s)];
       person[i] = lab[2 * static_cast<std::size_t>(s) + 1];
       const float zl = linear(dr[s]);
@@ -1033,7 +1045,7 @@ class GlRenderer final : public Renderer {
   struct MainProgram {
     GlName program;
     GLint bones = -1, view_proj = -1, light_tex = -1, normal_offset = -1, ambient = -1,
-          directional = -1, dir_to_light = -1, person = -1;
+          directional = -1, dir_to_light = -1, person = -1, object = -1;
   };
   // Indexed 2 * influence variant + textured.
   static constexpr int kNumMainPrograms = 2 * kInfluenceVariants;

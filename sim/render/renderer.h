@@ -1,4 +1,4 @@
-// Off-screen OpenGL renderer: colour, z-depth, part-id and person-id images of a scene of
+// Off-screen OpenGL renderer: colour, z-depth, part-id, person-id and object-id images of a scene of
 // rigid and skinned meshes, seen by a pinhole (with or without distortion) or a Kannala-Brandt
 // fish-eye camera (fields of view up to and beyond 180 degrees).
 //
@@ -110,6 +110,8 @@ struct DrawItem {
   const SkinningMatrices* skinning = nullptr;
   /// Written to the person-id image; 0 = not a person.
   std::uint8_t person_id = 0;
+  /// Written to the object-id image; 0 = not a tracked object (sim/world.h gives bottles ids).
+  std::uint8_t object_id = 0;
   /// Whether the item draws into the shadow map.
   bool casts_shadow = true;
   /// Shadow-caster proxy: when >= 0 the shadow pass draws this mesh instead of `mesh`, placed
@@ -134,6 +136,9 @@ struct RenderedFrame {
   cv::Mat part_id;
   /// CV_8U: DrawItem::person_id; 0 = background or not a person.
   cv::Mat person_id;
+  /// CV_8U: DrawItem::object_id of the visible surface; 0 = none. Carried in the colour
+  /// target's alpha, so it costs no extra target or read-back.
+  cv::Mat object_id;
 };
 
 /// Not thread-safe. One GL context per Renderer: Create leaves it current nowhere, the first

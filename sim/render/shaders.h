@@ -102,6 +102,7 @@ uniform vec3 u_ambient;
 uniform vec3 u_directional;
 uniform vec3 u_dir_to_light;
 uniform uint u_person;
+uniform uint u_object;
 #ifdef POSEBENCH_SHADOWS
 // Every texel of the map outside this frame's casters holds the clear depth 1 and beyond the
 // map the border is 1 (see ShadowPass), so one unconditional lookup is right everywhere; the
@@ -121,8 +122,10 @@ void main() {
   lit = texture(u_shadow_map, vec3(v_shadow.xy, min(v_shadow.z, 1.0)));
 #endif
   vec3 c = albedo * (u_ambient + u_directional * (ndl * lit));
-  // Linear; the sRGB colour buffer (GL_FRAMEBUFFER_SRGB) encodes it.
-  o_color = vec4(c, 1.0);
+  // Linear; the sRGB colour buffer (GL_FRAMEBUFFER_SRGB) encodes it. Alpha, which sRGB leaves
+  // linear and nothing blends with, carries the object id: code u_object once stored as UNORM8
+  // (rounded to nearest), at no cost of another target or read-back.
+  o_color = vec4(c, float(u_object) / 255.0);
   o_label = uvec2(v_part, u_person);
 }
 )";

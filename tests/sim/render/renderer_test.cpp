@@ -801,3 +801,43 @@ TEST(RendererTest, ShadowsOfEarlierFramesLeaveNoTrace) {
 
 }  // namespace
 }  // namespace posebench::sim
+
+namespace posebench::sim {
+namespace {
+
+TEST(RendererTest, ObjectIdsComeBackExactlyWithTheColourUnchanged) {
+  POSEBENCH_RENDERER_OR_SKIP(r, GlBackend::kAuto);
+  // Quads side by side, each with its own object id (up to 255, through the colour target's
+  // alpha), one without; the same quads again with every id 0 must give the same colour.
+  const int ids[] = {1, 2, 7, 128, 200, 254, 255, 0};
+  std::vector<DrawItem> with, without;
+  for (int k = 0; k < 8; ++k) {
+    DrawItem it;
+    it.mesh = r->Upload(MakeQuad(Eigen::Vector3f(-0.8f + 0.2f * k, 0, 2), Eigen::Vector3f(0.07f, 0, 0),
+                                 Eigen::Vector3f(0, -0.2f, 0), 0));
+    without.push_back(it);
+    it.object_id = static_cast<std::uint8_t>(ids[k]);
+    with.push_back(it);
+  }
+  for (const bool distorted : {false, true}) {
+    PinholeCamera cam = PinholeCamera::KinectV1().Scaled(320, 240);
+    if (distorted) cam.distortion = {0.05, -0.02, 0.0, 0.0, 0.0};  // the resampled path
+    RenderedFrame a, b;
+    r->Render(with, Lighting(), cam, Eigen::Isometry3d::Identity(), &a);
+    r->Render(without, Lighting(), cam, Eigen::Isometry3d::Identity(), &b);
+    ASSERT_EQ(a.object_id.type(), CV_8U);
+    EXPECT_EQ(cv::norm(a.bgr, b.bgr, cv::NORM_INF), 0.0);
+    EXPECT_EQ(cv::countNonZero(b.object_id), 0);
+    for (int k = 0; k < 8; ++k) {
+      const auto p = cam.Project(Eigen::Vector3d(-0.8 + 0.2 * k, 0.0, 2));
+      ASSERT_TRUE(p);
+      EXPECT_EQ(a.object_id.at<std::uint8_t>(static_cast<int>(p->y()), static_cast<int>(p->x())), ids[k])
+          << "quad " << k << (distorted ? " (distorted)" : "");
+    }
+    // The background has none.
+    EXPECT_EQ(a.object_id.at<std::uint8_t>(5, 5), 0);
+  }
+}
+
+}  // namespace
+}  // namespace posebench::sim
