@@ -1,6 +1,9 @@
 #include "sim/ground_truth.h"
 
 #include <algorithm>
+#include <array>
+#include <cassert>
+#include <cstdint>
 #include <cmath>
 
 #include "algorithms/common/rotation.h"
@@ -169,6 +172,37 @@ PersonView MakePersonView(const PersonTruth& truth, const common::SkeletonState&
     }
   }
   return v;
+}
+
+void MakeObjectViews(const cv::Mat& object_id, int camera, std::vector<ObjectTruth>* objects) {
+  assert(object_id.type() == CV_8U);
+  // One pass for every id: per label value, count and extent.
+  std::array<int, 256> count{};
+  std::array<int, 256> x0, y0, x1, y1;
+  x0.fill(object_id.cols);
+  y0.fill(object_id.rows);
+  x1.fill(-1);
+  y1.fill(-1);
+  for (int y = 0; y < object_id.rows; ++y) {
+    const std::uint8_t* row = object_id.ptr<std::uint8_t>(y);
+    for (int x = 0; x < object_id.cols; ++x) {
+      const int id = row[x];
+      if (id == 0) continue;
+      ++count[id];
+      x0[id] = std::min(x0[id], x);
+      x1[id] = std::max(x1[id], x);
+      y0[id] = std::min(y0[id], y);
+      y1[id] = std::max(y1[id], y);
+    }
+  }
+  for (ObjectTruth& o : *objects) {
+    assert(o.object_id > 0 && o.object_id < 256);
+    assert(camera >= 0 && camera < static_cast<int>(o.views.size()));
+    ObjectView& v = o.views[static_cast<std::size_t>(camera)];
+    const int id = o.object_id;
+    v.visible_pixels = count[id];
+    v.box = count[id] > 0 ? cv::Rect(x0[id], y0[id], x1[id] - x0[id] + 1, y1[id] - y0[id] + 1) : cv::Rect();
+  }
 }
 
 }  // namespace posebench::sim

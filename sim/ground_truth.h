@@ -11,6 +11,7 @@
 
 #include <array>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -64,6 +65,36 @@ struct PersonTruth {
   Posture posture = Posture::kStanding;
   std::vector<PersonView> views;  ///< one per camera, in scenario order
 };
+
+/// What a camera saw of one object (a bottle): its visible pixels in the object-id image, so
+/// people and other props in front of it are honoured.
+struct ObjectView {
+  cv::Rect box;            ///< bounding box of the visible pixels (empty if none)
+  int visible_pixels = 0;  ///< pixels labelled with the object's id
+};
+
+/// One tracked object in one frame. The objects are the scenario's props of kind bottle (paper
+/// 002's coloured bottles), in scenario order; other props have none.
+struct ObjectTruth {
+  /// Stable over the sequence: 1 + the object's index among the scenario's bottles, the value
+  /// its pixels carry in the object-id image (RenderedFrame::object_id); at most 255 objects.
+  int object_id = 0;
+  int prop_index = 0;           ///< index in Scenario::props
+  std::string kind = "bottle";  ///< the prop's kind
+  /// Whether the prop is in the empty-scene frames (PropSpec::in_empty_scene): a tracker that
+  /// learns its background from them cannot tell such an object from the background, so the
+  /// harness scores only objects that are not (bench/scoring.h).
+  bool in_empty_scene = true;
+  /// The prop's frame in the world at this frame (its base centre; sim/scene/props.h).
+  Eigen::Isometry3d T_world_object = Eigen::Isometry3d::Identity();
+  int held_by = 0;              ///< person_id of the person holding it; 0 = standing
+  std::vector<ObjectView> views;  ///< one per camera, in scenario order
+};
+
+/// Every object's view from one camera, from its object-id image (CV_8U; 0 = none): per object
+/// (objects[k].object_id), the box and count of its pixels, into objects[k].views[camera].
+/// views must already have a slot for `camera`.
+void MakeObjectViews(const cv::Mat& object_id, int camera, std::vector<ObjectTruth>* objects);
 
 /// Body-only quantities (no camera): joints, yaws, floor position, posture.
 /// standing_root_height_m is humanoid_root's height in the zero pose (posture thresholds).

@@ -50,7 +50,11 @@ struct World::Impl {
 
   struct Prop {
     MeshId mesh = -1;
-    Eigen::Isometry3f T_world_prop = Eigen::Isometry3f::Identity();
+    Eigen::Isometry3f T_world_prop = Eigen::Isometry3f::Identity();  ///< at rest
+    int spec = -1;  ///< index in scenario.props; -1 for the room
+    Eigen::Isometry3f T_prop_part = Eigen::Isometry3f::Identity();  ///< where a held prop's part sits
+    bool in_empty_scene = true;
+    std::uint8_t object_id = 0;
     // Articulated props: the door moves about a hinge.
     bool is_door = false;
     ArticulatedProp hinge;  // geometry of the hinge (meshes left empty)
@@ -58,6 +62,26 @@ struct World::Impl {
     bool casts_shadow = true;
   };
   std::vector<Prop> props;
+
+  /// A hand holding a scenario prop (a lift_bottle clip), person-motion time.
+  struct Hold {
+    int person = 0;  ///< index into people
+    bool left = false;
+    double grasp_s = 0.0, release_s = 0.0;
+    Eigen::Isometry3d T_wrist_prop = Eigen::Isometry3d::Identity();  ///< taken at the grasp
+    std::string where;  ///< the motion part, for messages
+  };
+  /// Per scenario prop: its rest pose, who holds it when, and its pose in the current frame.
+  struct PropState {
+    Eigen::Isometry3d T_world_rest = Eigen::Isometry3d::Identity();
+    std::vector<Hold> holds;  ///< sorted by grasp, never overlapping
+    Eigen::Isometry3d T_world_now = Eigen::Isometry3d::Identity();
+    int held_by = 0;  ///< person_id, 0 = at rest
+    int object_id = 0;  ///< > 0 for a bottle
+  };
+  std::vector<PropState> prop_states;
+  /// Sets every prop's pose for a frame at time t from the people's skeletons then (states).
+  void PoseProps(double t, const std::vector<common::SkeletonState>& states);
 
   struct Camera {
     DepthNoiseModel depth_noise;
@@ -108,8 +132,10 @@ struct World::Impl {
   }
   /// What a scenario may not do at any frame (see the definition).
   bool CheckGeometry(std::string* error) const;
-  /// Appends the props (room included) as they stand at time t to items.
-  void AddProps(double t);
+  /// Appends the props (room included) as they stand at time t (held ones as PoseProps left
+  /// them) to items; for the empty scene (background) every prop at rest and those not in it
+  /// (PropSpec::in_empty_scene false) left out.
+  void AddProps(double t, bool background = false);
   /// The scene's light at time t, its shadow map centred on people_center (world, metres).
   Lighting LightAt(double t, const Eigen::Vector3f& people_center) const;
   /// Camera ci's noise on the exact images of cf, seeded by frame_seed: bgr and depth_m.
@@ -144,10 +170,37 @@ double DoorAngleDeg(const std::vector<std::pair<double, double>>& keys, double t
   return keys.back().second;
 }
 
+Eigen::Isometry3d FloorTransformD(const Eigen::Vector3d& position, double yaw_deg) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(common::DegToRad(yaw_deg), Eigen::Vector3d::UnitY()).toRotationMatrix();
+  T.translation() = position;
+  return T;
+}
+
+double PropParam(const PropSpec& p, const char* key, double fallback) {
+  const auto it = p.params.find(key);
+  return it == p.params.end() ? fallback : it->second;
+}
+
+// A hand's hold of a prop as a person's motion says it (person-motion time); the offset is
+// taken once the person's motion exists.
+struct HoldSpec {
+  int prop = 0;
+  bool left = false;
+  double grasp_s = 0.0, release_s = 0.0;
+  std::string where;
+};
+
 std::unique_ptr<Motion> MakePersonMotion(const PersonSpec& spec, const Avatar& avatar,
                                          std::uint64_t seed, int person_index,
-                                         const std::string& file, std::string* error) {
+                                         const std::vector<PropSpec>& props,
+                                         const FloorPlacement& start, const std::string& file,
+                                         std::vector<HoldSpec>* holds, std::string* error) {
   std::vector<std::unique_ptr<Motion>> parts;
+  // Where each part plays (MakeSequence's rule) and when it starts, so that a clip that
+  // handles a prop gets it in its own frame and its grasp in the person's motion time.
+  FloorPlacement part_placement;
+  double part_start_s = 0.0;
   std::vector<MotionSpec> motion = spec.motion;
   if (motion.empty()) {
     MotionSpec stand;
@@ -182,12 +235,48 @@ std::unique_ptr<Motion> MakePersonMotion(const PersonSpec& spec, const Avatar& a
       p.side = m.side;
       if (m.hold_s > 0) p.hold_s = m.hold_s;
       p.seed = common::HashName("motion") ^ (seed + 0x9e37u * static_cast<std::uint64_t>(person_index + 1));
-      part = MakeClip(p, avatar.lengths, &e);
+      // lift_bottle starts at its frame's origin facing +Z (clips.h): that frame is where the
+      // previous part ended, so the bottle is put into it from the world.
+      const FloorPlacement clip_frame =
+          parts.empty() ? FloorPlacement{}
+                        : PlacementOf(ApplyPlacement(part_placement, parts.back()->Sample(parts.back()->DurationS())));
+      const FloorPlacement world_frame = Compose(start, clip_frame);
+      const PropSpec* prop = m.prop >= 0 ? &props.at(static_cast<std::size_t>(m.prop)) : nullptr;
+      if (prop) {
+        const Eigen::Isometry3d T_world_clip = FloorTransformD(Eigen::Vector3d(world_frame.x_m, 0.0, world_frame.z_m),
+                                                               common::RadToDeg(world_frame.yaw_rad));
+        ClipProp cp;
+        cp.position_m = T_world_clip.inverse() * prop->position_m;
+        cp.height_m = PropParam(*prop, "height_m", BottleOptions{}.height_m);
+        cp.radius_m = PropParam(*prop, "radius_m", BottleOptions{}.radius_m);
+        p.prop = cp;
+      }
+      ClipGrasp grasp;
+      part = MakeClip(p, avatar.lengths, &e, &grasp);
+      if (!part && prop) {
+        char text[192];
+        std::snprintf(text, sizeof(text), " (props[%d] stands at (%.2f, %.2f, %.2f) m; the clip starts with the person at (%.2f, %.2f) m)",
+                      m.prop, prop->position_m.x(), prop->position_m.y(), prop->position_m.z(), world_frame.x_m,
+                      world_frame.z_m);
+        e += text;
+      }
+      if (part && grasp.holds) {
+        // The clip must start at its frame's origin, or it reached for the wrong place.
+        [[maybe_unused]] const FloorPlacement own =
+            parts.empty() ? FloorPlacement{} : NextPartPlacement(part_placement, *parts.back(), *part);
+        assert(std::abs(own.x_m - clip_frame.x_m) < 1e-9 && std::abs(own.z_m - clip_frame.z_m) < 1e-9 &&
+               std::abs(common::WrapAngle(own.yaw_rad - clip_frame.yaw_rad)) < 1e-9);
+        holds->push_back({m.prop, grasp.left, part_start_s + grasp.grasp_s, part_start_s + grasp.release_s,
+                          file + ":" + std::to_string(m.line) + ": people[" + std::to_string(person_index) +
+                              "].motion[" + std::to_string(i) + "]"});
+      }
     }
     if (!part) {
       *error = where + e;
       return nullptr;
     }
+    if (!parts.empty()) part_placement = NextPartPlacement(part_placement, *parts.back(), *part);
+    part_start_s += part->DurationS();
     parts.push_back(std::move(part));
   }
   if (parts.size() == 1) return std::move(parts.front());
@@ -281,11 +370,30 @@ bool World::Impl::CheckGeometry(std::string* error) const {
   return true;
 }
 
-void World::Impl::AddProps(double t) {
+void World::Impl::PoseProps(double t, const std::vector<common::SkeletonState>& states) {
+  for (PropState& prop : prop_states) {
+    prop.T_world_now = prop.T_world_rest;
+    prop.held_by = 0;
+    for (const Hold& h : prop.holds) {
+      // At the grasp and the release the hand's pose puts the prop at rest either way.
+      if (!(t > h.grasp_s && t < h.release_s)) continue;
+      const common::Joint wrist = h.left ? common::Joint::kLWrist : common::Joint::kRWrist;
+      prop.T_world_now = states[static_cast<std::size_t>(h.person)].T_world_joint[common::Index(wrist)] * h.T_wrist_prop;
+      prop.held_by = h.person + 1;
+    }
+  }
+}
+
+void World::Impl::AddProps(double t, bool background) {
   for (const Prop& p : props) {
+    if (background && !p.in_empty_scene) continue;
     DrawItem item;
     item.mesh = p.mesh;
     item.T_world_mesh = p.T_world_prop;
+    item.object_id = p.object_id;
+    if (!background && p.spec >= 0 && prop_states[static_cast<std::size_t>(p.spec)].held_by > 0) {
+      item.T_world_mesh = prop_states[static_cast<std::size_t>(p.spec)].T_world_now.cast<float>() * p.T_prop_part;
+    }
     if (p.is_door) {
       const float a = static_cast<float>(common::DegToRad(DoorAngleDeg(p.door_keys_deg, t)));
       item.T_world_mesh = p.T_world_prop * p.hinge.T_body_door(a);
@@ -389,6 +497,7 @@ std::unique_ptr<World> World::Create(const Scenario& scenario, const WorldOption
   if (!impl->renderer) return nullptr;
   Renderer& r = *impl->renderer;
 
+  std::vector<std::pair<int, HoldSpec>> all_holds;  // (person index, hold), people in order
   for (std::size_t i = 0; i < scenario.people.size(); ++i) {
     const PersonSpec& spec = scenario.people[i];
     const AvatarPreset* preset = FindAvatarPreset(spec.preset);
@@ -431,12 +540,14 @@ std::unique_ptr<World> World::Create(const Scenario& scenario, const WorldOption
         return nullptr;
       }
     }
-    person.motion = MakePersonMotion(spec, person.avatar, scenario.seed, static_cast<int>(i),
-                                     scenario.source_path, error);
-    if (!person.motion) return nullptr;
     person.placement.x_m = spec.start_x_m;
     person.placement.z_m = spec.start_z_m;
     person.placement.yaw_rad = common::DegToRad(spec.start_yaw_deg);
+    std::vector<HoldSpec> holds;
+    person.motion = MakePersonMotion(spec, person.avatar, scenario.seed, static_cast<int>(i), scenario.props,
+                                     person.placement, scenario.source_path, &holds, error);
+    if (!person.motion) return nullptr;
+    for (const HoldSpec& h : holds) all_holds.push_back({static_cast<int>(i), h});
     person.mesh = r.Upload(person.avatar.mesh);
     if (!person.avatar.shadow_mesh.positions.empty()) {
       person.shadow_mesh = r.Upload(person.avatar.shadow_mesh);
@@ -477,6 +588,23 @@ std::unique_ptr<World> World::Create(const Scenario& scenario, const WorldOption
     T.translation() = Eigen::Vector3f(0.0f, 0.0f, static_cast<float>(-0.5 * room.size_m.z() + 0.005));
     add_rigid(MakeBackgroundClutter(co), T);
   }
+  // Bottles are the tracked objects: ids 1, 2, ... in scenario order (ObjectTruth).
+  impl->prop_states.resize(scenario.props.size());
+  int num_objects = 0;
+  for (std::size_t i = 0; i < scenario.props.size(); ++i) {
+    const PropSpec& spec = scenario.props[i];
+    Impl::PropState& state = impl->prop_states[i];
+    state.T_world_rest = FloorTransformD(spec.position_m, spec.yaw_deg);
+    state.T_world_now = state.T_world_rest;
+    if (spec.kind == "bottle") {
+      if (num_objects == 255) {
+        *error = impl->Where(spec.line) + ": props[" + std::to_string(i) +
+                 "]: more than 255 bottles (the object-id image is 8-bit)";
+        return nullptr;
+      }
+      state.object_id = ++num_objects;
+    }
+  }
   for (std::size_t i = 0; i < scenario.props.size(); ++i) {
     const PropSpec& spec = scenario.props[i];
     PropMeshes meshes;
@@ -504,6 +632,10 @@ std::unique_ptr<World> World::Create(const Scenario& scenario, const WorldOption
       Impl::Prop p;
       p.mesh = r.Upload(meshes.parts[k].mesh);
       p.T_world_prop = T_world_prop * meshes.parts[k].T_prop_part;
+      p.spec = static_cast<int>(i);
+      p.T_prop_part = meshes.parts[k].T_prop_part;
+      p.in_empty_scene = spec.in_empty_scene;
+      p.object_id = static_cast<std::uint8_t>(impl->prop_states[i].object_id);
       if (meshes.door_part && static_cast<int>(k) == *meshes.door_part) {
         p.T_world_prop = T_world_prop;
         p.is_door = true;
@@ -513,6 +645,38 @@ std::unique_ptr<World> World::Create(const Scenario& scenario, const WorldOption
         p.door_keys_deg = spec.door_keys_deg;
       }
       impl->props.push_back(std::move(p));
+    }
+  }
+
+  // The holds: each offset from the holding wrist at the grasp; one hand at a time per prop.
+  for (const auto& [person_index, h] : all_holds) {
+    const Impl::Person& person = impl->people[static_cast<std::size_t>(person_index)];
+    const common::BodyPose pose = ApplyPlacement(person.placement, person.motion->Sample(h.grasp_s));
+    const common::SkeletonState state = common::ForwardKinematics(person.avatar.skeleton, pose);
+    const common::Joint wrist = h.left ? common::Joint::kLWrist : common::Joint::kRWrist;
+    Impl::PropState& prop = impl->prop_states[static_cast<std::size_t>(h.prop)];
+    Impl::Hold hold;
+    hold.person = person_index;
+    hold.left = h.left;
+    hold.grasp_s = h.grasp_s;
+    hold.release_s = h.release_s;
+    hold.T_wrist_prop = state.T_world_joint[common::Index(wrist)].inverse() * prop.T_world_rest;
+    hold.where = h.where;
+    prop.holds.push_back(std::move(hold));
+  }
+  for (std::size_t i = 0; i < impl->prop_states.size(); ++i) {
+    std::vector<Impl::Hold>& holds = impl->prop_states[i].holds;
+    std::stable_sort(holds.begin(), holds.end(),
+                     [](const Impl::Hold& a, const Impl::Hold& b) { return a.grasp_s < b.grasp_s; });
+    for (std::size_t k = 1; k < holds.size(); ++k) {
+      if (holds[k].grasp_s < holds[k - 1].release_s) {
+        char text[160];
+        std::snprintf(text, sizeof(text), ".prop: props[%zu] is still held by %s's hand from %.2f s to %.2f s, "
+                      "and this clip grabs it at %.2f s; one hand at a time", i, holds[k - 1].left ? "the left" : "the right",
+                      holds[k - 1].grasp_s, holds[k - 1].release_s, holds[k].grasp_s);
+        *error = holds[k].where + text + " (the other: " + holds[k - 1].where + ")";
+        return nullptr;
+      }
     }
   }
 
@@ -593,6 +757,7 @@ void World::RenderExact(int index, WorldFrame* out) {
     w.items.push_back(item);
   }
 
+  w.PoseProps(t, states);
   w.AddProps(t);
   const Lighting light = w.LightAt(t, people_center);
 
@@ -614,6 +779,25 @@ void World::RenderExact(int index, WorldFrame* out) {
       truth.views[ci] = MakePersonView(truth, states[i], cf.model, cf.T_world_camera, cf.exact.depth_m,
                                        cf.exact.part_id, cf.exact.person_id);
     }
+  }
+  std::size_t num_objects = 0;
+  for (const Impl::PropState& prop : w.prop_states) num_objects += prop.object_id > 0;
+  out->objects.resize(num_objects);
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < w.prop_states.size(); ++i) {
+    const Impl::PropState& prop = w.prop_states[i];
+    if (prop.object_id == 0) continue;
+    ObjectTruth& o = out->objects[k++];
+    o.object_id = prop.object_id;
+    o.prop_index = static_cast<int>(i);
+    o.kind = s.props[i].kind;
+    o.in_empty_scene = s.props[i].in_empty_scene;
+    o.T_world_object = prop.T_world_now;
+    o.held_by = prop.held_by;
+    o.views.resize(s.cameras.size());
+  }
+  for (std::size_t ci = 0; ci < s.cameras.size() && num_objects > 0; ++ci) {
+    MakeObjectViews(out->cameras[ci].exact.object_id, static_cast<int>(ci), &out->objects);
   }
 }
 
@@ -659,7 +843,7 @@ void World::RenderBackground(int camera, int k, CameraFrame* out) {
     }
     if (!w.people.empty()) people_center /= static_cast<float>(w.people.size());
     w.items.clear();
-    w.AddProps(t);
+    w.AddProps(t, /*background=*/true);
     exact.emplace();
     w.renderer->Render(w.items, w.LightAt(t, people_center), spec.model, out->T_world_camera, &*exact);
   }
@@ -667,10 +851,17 @@ void World::RenderBackground(int camera, int k, CameraFrame* out) {
   exact->depth_m.copyTo(out->exact.depth_m);
   exact->part_id.copyTo(out->exact.part_id);
   exact->person_id.copyTo(out->exact.person_id);
+  exact->object_id.copyTo(out->exact.object_id);
   // Frame index -(k + 1): FrameSeed multiplies the golden-ratio constant (odd, so a bijection
   // modulo 2^64) by -k here and by f + 1 >= 1 for frame f, so no background frame shares a
   // sequence frame's stream.
   w.ApplyCameraSensors(ci, FrameSeed(s.seed, -(k + 1)), out);
+}
+
+int NumObjects(const Scenario& scenario) {
+  int n = 0;
+  for (const PropSpec& p : scenario.props) n += p.kind == "bottle";
+  return n;
 }
 
 void BackgroundOf(World* world, common::Background* out) {

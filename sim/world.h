@@ -1,6 +1,15 @@
 // The simulated world of one scenario: people (avatar + motion), props, room, light, cameras
 // and sensors. For a frame it renders every camera and computes the exact ground truth.
 //
+// Props stand where the scenario puts them, except while a person's lift_bottle clip holds
+// one (sim/motion/clips.h): from the clip's grasp to its release the prop moves rigidly with
+// the holding hand's wrist frame, T_world_prop(t) = T_world_wrist(t) * T_wrist_prop, the offset
+// taken at the grasp (T_wrist_prop = T_world_wrist(t_grasp)^-1 * T_world_prop_rest); the clip's
+// pose at the release equals its pose at the grasp, so the prop is back at rest exactly. Each
+// lift_bottle is given its bottle in its own placement frame: where the person's previous
+// motion part ended (MakeSequence's rule), so the reach goes to where the bottle really is.
+// Bottles carry object ids (ObjectTruth::object_id) in the object-id image.
+//
 // Ownership: a World owns its avatars, motions, prop meshes and the renderer it draws with
 // (one GL context). It is not thread-safe; use one World per thread.
 #pragma once
@@ -46,12 +55,17 @@ struct WorldFrame {
   double time_s = 0.0;
   std::vector<CameraFrame> cameras;   ///< in scenario order
   std::vector<PersonTruth> people;    ///< in scenario order; person_id = index + 1
+  /// The scenario's bottles (ObjectTruth), in scenario order; empty when it has none.
+  std::vector<ObjectTruth> objects;
 };
 
 /// What an estimator may see of a frame: each camera's noisy colour and depth with its
 /// calibration, its detectors' output and the timestamp; no exact render, labels or people. The images share the
 /// frame's buffers (valid while the frame is); `out` is reused across frames.
 void ObservationOf(const WorldFrame& frame, common::Observation* out);
+
+/// How many tracked objects (props of kind bottle) a scenario has: WorldFrame::objects' size.
+int NumObjects(const Scenario& scenario);
 
 class World;
 /// Every camera's background frames (World::RenderBackground) as an estimator receives them at
@@ -94,8 +108,9 @@ class World {
   /// background_frames); 0 for none.
   int NumBackgroundFrames(int camera) const;
   /// Background frame `k` (0 <= k < NumBackgroundFrames(camera)) of camera `camera` into out,
-  /// reusing its buffers: the scene without its people (props, room and light as at t = 0, the
-  /// camera's pose and tilt at t = 0), exact images in out->exact (person_id all 0) and bgr /
+  /// reusing its buffers: the scene without its people and without the props put out after it
+  /// (PropSpec::in_empty_scene false; props, room and light as at t = 0, the camera's pose and
+  /// tilt at t = 0), exact images in out->exact (person_id all 0) and bgr /
   /// depth_m through the camera's noise models. Frame k's noise stream is the one frame index
   /// -(k + 1) would have: distinct from every sequence frame's and from every other background
   /// frame's, and independent of N and of the order of calls. The exact image is rendered once

@@ -390,6 +390,7 @@ struct ClipContext {
   double height = 0.0;  ///< stature H, from the thigh's Drillis-Contini fraction
   bool left = false;
   int reps = 1;
+  ClipGrasp* grasp = nullptr;  ///< where a clip that holds a prop says when (MakeClip's)
 
   double HoldOr(double d) const { return params.hold_s >= 0 ? params.hold_s : d; }
   double DurationOr(double d) const { return params.duration_s > 0 ? params.duration_s : d; }
@@ -488,20 +489,25 @@ std::array<Dof, 4> ArmDofs(bool left) {
 // elbow drawn towards elbow_hint (the arm's one free swivel): damped Gauss-Newton on a
 // numerical Jacobian from the guess q, every angle kept 2 deg inside its limits. Solved once
 // per clip, when it is built.
+// hand_fraction > 0 puts the point that far from the wrist towards the hand's tip at the target
+// instead (0.5: the palm's centre, where a hand holds what it grasps).
 std::array<double, 4> ReachWrist(const SkeletonModel& model, const BodyPose& pose, bool left,
                                  const Eigen::Vector3d& wrist_target, const Eigen::Vector3d& elbow_hint,
-                                 std::array<double, 4> q) {
+                                 std::array<double, 4> q, double hand_fraction = 0.0) {
   const std::array<Dof, 4> dofs = ArmDofs(left);
   const Joint wrist = left ? Joint::kLWrist : Joint::kRWrist;
   const Joint elbow = left ? Joint::kLElbow : Joint::kRElbow;
+  const EndSite tip = left ? EndSite::kLHandTip : EndSite::kRHandTip;
   constexpr double kElbowWeight = 0.3, kMargin = DegToRad(2);
   using Vec6 = Eigen::Matrix<double, 6, 1>;
   auto residual = [&](const std::array<double, 4>& a) {
     BodyPose p = pose;
     for (int i = 0; i < 4; ++i) p[dofs[i]] = a[i];
     const common::SkeletonState s = common::ForwardKinematics(model, p);
+    Eigen::Vector3d point = s.Position(wrist);
+    if (hand_fraction > 0.0) point += hand_fraction * (s.end_site_world_m[Index(tip)] - point);
     Vec6 r;
-    r << s.Position(wrist) - wrist_target, kElbowWeight * (s.Position(elbow) - elbow_hint);
+    r << point - wrist_target, kElbowWeight * (s.Position(elbow) - elbow_hint);
     return r;
   };
   for (int it = 0; it < 60; ++it) {
@@ -549,6 +555,159 @@ std::unique_ptr<Motion> HandToFace(const ClipContext& c) {
     for (int i = 0; i < 3; ++i) (*p)[dofs[i]] += e * delta[i];
     (*p)[dofs[3]] += e_elbow * delta[3];
     (*p)[Dof::kSkullbaseFlexion] -= e * DegToRad(6);  // the head tips back a little, drinking
+  });
+}
+
+// The trunk leaning forward by `lean` over the feet: as bend_forward, half at the hips (the
+// pelvis tips, the hips flex, the legs stay vertical), the rest in the spine, the head kept
+// level to look ahead.
+void LeanForward(double lean, BodyPose* p) {
+  p->root_rotation = (p->root_rotation * Pitch(0.5 * lean)).normalized();
+  (*p)[Dof::kLHipFlexion] += 0.5 * lean;
+  (*p)[Dof::kRHipFlexion] += 0.5 * lean;
+  (*p)[Dof::kVl5Flexion] += 0.35 * lean;
+  (*p)[Dof::kVc7Flexion] += 0.15 * lean;
+  (*p)[Dof::kSkullbaseFlexion] -= 0.5 * lean;
+}
+
+std::unique_ptr<Motion> LiftBottle(const ClipContext& c) {
+  if (!c.params.prop) {
+    c.check.Fail("prop: needs the bottle to lift (a scenario's prop: N)");
+    return nullptr;
+  }
+  const ClipProp& bottle = *c.params.prop;
+  if (!(bottle.height_m > 0.02 && bottle.height_m <= 1.0 && bottle.radius_m > 0.005 && bottle.radius_m <= 0.2) ||
+      !bottle.position_m.allFinite()) {
+    c.check.Fail("prop: a bottle of height " + Num(bottle.height_m) + " m and radius " + Num(bottle.radius_m) +
+                 " m cannot be grasped (expected height in (0.02, 1] m, radius in (0.005, 0.2] m)");
+    return nullptr;
+  }
+  const bool left = c.left;
+  const double sx = left ? 1.0 : -1.0;  // the hand's side: +X is the person's left
+  const double H = c.height;
+  const Joint shoulder_joint = left ? Joint::kLShoulder : Joint::kRShoulder;
+  // The palm (half-way along the hand) closes on the bottle's near side at 40 % of its height,
+  // below its shoulder, coming from the person's shoulder.
+  constexpr double kPalm = 0.5;
+  const Eigen::Vector3d axis_point = bottle.position_m + Eigen::Vector3d(0.0, 0.4 * bottle.height_m, 0.0);
+  const common::SkeletonState s0 = common::ForwardKinematics(c.model, c.base);
+  Eigen::Vector3d approach = axis_point - s0.Position(shoulder_joint);
+  approach.y() = 0.0;
+  if (approach.norm() < 1e-6) approach = Eigen::Vector3d::UnitZ();
+  approach.normalize();
+  const Eigen::Vector3d palm_grasp = axis_point - bottle.radius_m * approach;
+  // The arm reaches 95 % of straight (a locked elbow looks wrong); beyond that the trunk leans
+  // over the bottle, up to kMaxLean (a customer leaning over a bar).
+  const double reach = 0.95 * (c.l.upper_arm_m + c.l.forearm_m + kPalm * c.l.hand_m);
+  constexpr double kMaxLean = DegToRad(35);
+  double lean = 0.0;
+  BodyPose reach_base = c.base;
+  double distance = 0.0;
+  for (int deg = 0;; ++deg) {
+    lean = DegToRad(deg);
+    reach_base = c.base;
+    LeanForward(lean, &reach_base);
+    Ground(c.model, &reach_base);
+    distance = (palm_grasp - common::ForwardKinematics(c.model, reach_base).Position(shoulder_joint)).norm();
+    if (distance <= reach || lean >= kMaxLean) break;
+  }
+  const char* side = left ? "left" : "right";
+  if (distance > reach) {
+    c.check.Fail("prop: the bottle is out of reach of the " + std::string(side) + " hand: its grasp point is " +
+                 Num(std::round(distance * 100) / 100) + " m from the shoulder even leaning " +
+                 Num(std::round(common::RadToDeg(kMaxLean))) + " deg, and the hand reaches " +
+                 Num(std::round(reach * 100) / 100) + " m; move the person or the bottle closer");
+    return nullptr;
+  }
+  const Eigen::Vector3d shoulder_r = common::ForwardKinematics(c.model, reach_base).Position(shoulder_joint);
+  const Eigen::Vector3d elbow_r = 0.5 * (shoulder_r + palm_grasp) + Eigen::Vector3d(sx * 0.06 * H, -0.03 * H, 0.0);
+  const std::array<double, 4> q_reach = ReachWrist(c.model, reach_base, left, palm_grasp, elbow_r,
+                                                   {DegToRad(50), DegToRad(5), DegToRad(0), DegToRad(30)}, kPalm);
+  // The lifted pose, upright: the palm in front of the mouth by the bottle's length above the
+  // grip, and of the arm's one free turn (the elbow's swivel about the shoulder-palm line; the
+  // hand has no wrist DOF) the one that points the bottle's neck nearest at the mouth, as in
+  // drinking; the head tips back a little.
+  const Eigen::Vector3d skull = s0.Position(Joint::kSkullbase);
+  const Eigen::Vector3d shoulder0 = s0.Position(shoulder_joint);
+  const Eigen::Vector3d mouth = skull + Eigen::Vector3d(0.0, -0.025 * H, 0.06 * H);
+  const Eigen::Vector3d palm_lift = mouth + Eigen::Vector3d(sx * 0.02 * H, 0.01 * H, 0.6 * bottle.height_m);
+  const Joint wrist_joint = left ? Joint::kLWrist : Joint::kRWrist;
+  const std::array<Dof, 4> arm = ArmDofs(left);
+  Eigen::Vector3d neck_in_wrist;  // the bottle's axis in the wrist frame, as gripped
+  {
+    BodyPose p = reach_base;
+    for (int i = 0; i < 4; ++i) p[arm[i]] = q_reach[i];
+    neck_in_wrist = common::ForwardKinematics(c.model, p).T_world_joint[Index(wrist_joint)].linear().transpose() *
+                    Eigen::Vector3d::UnitY();
+  }
+  const Eigen::Vector3d to_mouth = (mouth - palm_lift).normalized();
+  const Eigen::Vector3d line = (palm_lift - shoulder0).normalized();
+  Eigen::Vector3d down = -Eigen::Vector3d::UnitY() - line * (-line.y());  // "down", across the line
+  down.normalize();
+  const Eigen::Vector3d across = line.cross(down);
+  std::array<double, 4> q_lift{};
+  double best = -2.0;
+  for (int k = -6; k <= 6; ++k) {  // swivels 15 deg apart, the elbow on the lower half
+    const double phi = DegToRad(15.0 * k);
+    const Eigen::Vector3d elbow_hint =
+        0.5 * (shoulder0 + palm_lift) + 0.5 * c.l.upper_arm_m * (std::cos(phi) * down + std::sin(phi) * across);
+    const std::array<double, 4> q = ReachWrist(c.model, c.base, left, palm_lift, elbow_hint,
+                                               {DegToRad(60), DegToRad(-10), DegToRad(30), DegToRad(110)}, kPalm);
+    BodyPose p = c.base;
+    for (int i = 0; i < 4; ++i) p[arm[i]] = q[i];
+    const common::SkeletonState s = common::ForwardKinematics(c.model, p);
+    const double score = (s.T_world_joint[Index(wrist_joint)].linear() * neck_in_wrist).dot(to_mouth);
+    if (score > best + 1e-9) {
+      best = score;
+      q_lift = q;
+    }
+  }
+  // Whether the palm got there: the IK trades a little reach for the elbow hint.
+  {
+    BodyPose p = reach_base;
+    const std::array<Dof, 4> dofs = ArmDofs(left);
+    for (int i = 0; i < 4; ++i) p[dofs[i]] = q_reach[i];
+    const common::SkeletonState s = common::ForwardKinematics(c.model, p);
+    const Eigen::Vector3d w = s.Position(left ? Joint::kLWrist : Joint::kRWrist);
+    const Eigen::Vector3d palm = w + kPalm * (s.end_site_world_m[Index(left ? EndSite::kLHandTip : EndSite::kRHandTip)] - w);
+    if ((palm - palm_grasp).norm() > 0.03) {
+      c.check.Fail("prop: the " + std::string(side) + " hand cannot get to the bottle (its palm stops " +
+                   Num(std::round((palm - palm_grasp).norm() * 100) / 100) +
+                   " m short within the arm's joint limits); move the person or the bottle");
+      return nullptr;
+    }
+  }
+  // Phase: 0 rest, 1 at the bottle (grasped), 2 lifted. Between keys SmoothStep, so every
+  // movement starts and ends at rest; the pose at phase 1 has no idle sway, so it is the same
+  // at the grasp and at the release and the bottle goes back exactly where it stood.
+  constexpr double kPause = 0.3, kReach = 1.2, kGrip = 0.3, kLift = 1.0;
+  const double hold = c.HoldOr(2.0);
+  Track phase;
+  phase.Key(0.0, 0.0).Then(kPause, 0.0).Then(kReach, 1.0).Then(kGrip, 1.0).Then(kLift, 2.0).Then(hold, 2.0);
+  phase.Then(kLift, 1.0).Then(kGrip, 1.0).Then(kReach, 0.0).Then(kPause, 0.0);
+  const double grasp_s = kPause + kReach;
+  const double release_s = grasp_s + kGrip + kLift + hold + kLift + kGrip;
+  const double duration = c.DurationOr(phase.End());
+  if (duration < release_s + 0.5 * kReach) {
+    c.check.Fail("duration_s " + Num(duration) + " s is too short: the bottle is put back at " + Num(release_s) +
+                 " s (hold_s " + Num(hold) + " s); give at least " + Num(phase.End()) + " s or 0 (default)");
+    return nullptr;
+  }
+  if (c.grasp) *c.grasp = ClipGrasp{true, grasp_s, release_s, left};
+  const std::array<Dof, 4> dofs = ArmDofs(left);
+  std::array<double, 4> q0{};
+  for (int i = 0; i < 4; ++i) q0[i] = c.base[dofs[i]];
+  return c.Make(duration, [=, base = c.base, model = c.model](double t) {
+    const double u = phase(t);
+    BodyPose p = base;
+    const double w = u <= 1.0 ? u : u - 1.0;
+    for (int i = 0; i < 4; ++i) {
+      p[dofs[i]] = u <= 1.0 ? q0[i] + w * (q_reach[i] - q0[i]) : q_reach[i] + w * (q_lift[i] - q_reach[i]);
+    }
+    LeanForward(u <= 1.0 ? u * lean : (2.0 - u) * lean, &p);
+    if (u > 1.0) p[Dof::kSkullbaseFlexion] -= (u - 1.0) * DegToRad(8);
+    Ground(model, &p);
+    return p;
   });
 }
 
@@ -792,6 +951,7 @@ constexpr ClipEntry kClips[] = {
     {"point_sideways", PointSideways},
     {"wave", Wave},
     {"hand_to_face", HandToFace},
+    {"lift_bottle", LiftBottle},
     {"turn_torso", TurnTorso},
     {"bend_forward", BendForward},
     {"stretch", Stretch},
@@ -820,7 +980,8 @@ const std::vector<std::string>& ClipNames() {
 }
 
 std::unique_ptr<Motion> MakeClip(const ClipParams& params, const SegmentLengths& lengths,
-                                 std::string* error) {
+                                 std::string* error, ClipGrasp* grasp) {
+  if (grasp) *grasp = ClipGrasp{};
   Checker check{params, error};
   const ClipEntry* clip = nullptr;
   for (const ClipEntry& c : kClips) {
@@ -868,7 +1029,8 @@ std::unique_ptr<Motion> MakeClip(const ClipParams& params, const SegmentLengths&
                             Idle(params.seed),
                             lengths.thigh_m / common::DrillisContini::kThigh,
                             IsLeft(params),
-                            params.repeats};
+                            params.repeats,
+                            grasp};
   return clip->build(context);
 }
 

@@ -13,6 +13,21 @@
 //                     pointing up over mouth, nose and eyes, so that in a frontal image the
 //                     hand's skin merges with the face's; the head tips back 6 deg; held hold_s
 //                     (1 s), lowered; 3 s.
+//   lift_bottle       one hand (side) grabs a bottle (prop, ClipParams::prop), lifts it towards
+//                     the mouth as if drinking, holds it there hold_s (2 s) and puts it back
+//                     where it stood: the palm (half-way along the hand, the hand continuing the
+//                     forearm: the skeleton has no wrist DOF) reaches the bottle's near side at
+//                     40 % of its height over 1.2 s, the trunk leaning over it (half at the
+//                     hips, half in the spine, up to 35 deg) where 95 % of the straight arm does
+//                     not reach; grips 0.3 s; lifts over 1 s, upright again, the palm 0.6 x the
+//                     bottle's height in front of the mouth, the elbow's swivel (the arm's one
+//                     free turn) the one that points the bottle's neck nearest at the mouth, the
+//                     head tipping back 8 deg; and the same back. The clip starts at the origin
+//                     facing +Z in
+//                     the base pose, without idle sway (so the pose at the grasp and at the
+//                     release is the same and the bottle returns exactly); ClipGrasp says when
+//                     the hand holds it. Fails, naming prop, when the bottle is out of reach
+//                     even leaning. 7.4 s with the default hold.
 //   turn_torso        torso yaw relative to the feet 0 -> +angle_deg -> 0 -> -angle_deg -> 0
 //                     (default 90), holding hold_s (1 s) at each extreme; 8 s. The turn is
 //                     shared: vl5 and vc7 twist take 40 % of the angle each (36 deg at 90, under
@@ -67,6 +82,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -76,6 +92,26 @@
 #include "sim/motion/motion.h"
 
 namespace posebench::sim {
+
+/// A bottle as lift_bottle needs it, in the clip's own placement frame (metres; floor y = 0,
+/// the person starting at the origin facing +Z: the frame where the clip starts, which in a
+/// sequence is where the previous part ended, sim/motion/motion.h).
+struct ClipProp {
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  ///< the centre of its base
+  double height_m = 0.25;
+  double radius_m = 0.035;
+};
+
+/// When a clip holds a prop (lift_bottle), in clip time (seconds from the clip's start): the
+/// hand closes on it at grasp_s and lets it go at release_s. The body's pose at release_s equals
+/// its pose at grasp_s, so a prop carried rigidly by the hand from grasp_s to release_s is put
+/// back exactly where it was picked up.
+struct ClipGrasp {
+  bool holds = false;      ///< false: the clip holds nothing
+  double grasp_s = 0.0;
+  double release_s = 0.0;
+  bool left = false;       ///< which hand (the person's own left)
+};
 
 struct ClipParams {
   std::string name;            ///< one of ClipNames()
@@ -94,14 +130,17 @@ struct ClipParams {
   double seat_height_m = 0.0;  ///< sit_on_chair: 0 = 0.45 m scaled by H / 1.75 m
   bool stand_up = true;        ///< sit_on_chair: stand up again at the end
   std::uint64_t seed = 0;      ///< phases of the idle sway and breathing
+  /// lift_bottle: the bottle to grab (required there, ignored by other clips).
+  std::optional<ClipProp> prop;
 };
 
 /// The names MakeClip knows, in documentation order (the names of its table of builders).
 const std::vector<std::string>& ClipNames();
 
 /// Builds a clip; nullptr with *error naming the clip and the problem (an unknown name lists
-/// the known ones) when the parameters are invalid.
+/// the known ones) when the parameters are invalid. grasp, when given, says when the clip holds
+/// a prop (holds false for every clip but lift_bottle).
 std::unique_ptr<Motion> MakeClip(const ClipParams& params, const common::SegmentLengths& lengths,
-                                 std::string* error);
+                                 std::string* error, ClipGrasp* grasp = nullptr);
 
 }  // namespace posebench::sim

@@ -136,9 +136,7 @@ class SequenceMotion final : public Motion {
     for (size_t k = 0; k < parts_.size(); ++k) {
       const Motion& m = *parts_[k];
       if (k > 0) {
-        const FloorPlacement prev_end =
-            PlacementOf(ApplyPlacement(placement_.back(), parts_[k - 1]->Sample(parts_[k - 1]->DurationS())));
-        T = Compose(prev_end, Inverse(PlacementOf(m.Sample(0.0))));
+        T = NextPartPlacement(placement_.back(), *parts_[k - 1], m);
         name_ += ", ";
       }
       name_ += m.Name();
@@ -189,6 +187,12 @@ class SequenceMotion final : public Motion {
 };
 
 }  // namespace
+
+FloorPlacement NextPartPlacement(const FloorPlacement& previous_placement, const Motion& previous,
+                                 const Motion& next) {
+  const FloorPlacement prev_end = PlacementOf(ApplyPlacement(previous_placement, previous.Sample(previous.DurationS())));
+  return Compose(prev_end, Inverse(PlacementOf(next.Sample(0.0))));
+}
 
 std::unique_ptr<Motion> MakeSequence(std::vector<std::unique_ptr<Motion>> parts, double blend_s) {
   return std::make_unique<SequenceMotion>(std::move(parts), blend_s);

@@ -93,4 +93,10 @@ class KeyframeMotion final : public Motion {
 std::unique_ptr<Motion> MakeSequence(std::vector<std::unique_ptr<Motion>> parts,
                                      double blend_s = 0.2);
 
+/// The placement frame MakeSequence gives the part `next` that follows `previous` (which plays
+/// in previous_placement): the frame in which next's first pose stands on the floor where
+/// previous's last pose ended. The first part keeps its own frame (identity).
+FloorPlacement NextPartPlacement(const FloorPlacement& previous_placement, const Motion& previous,
+                                 const Motion& next);
+
 }  // namespace posebench::sim

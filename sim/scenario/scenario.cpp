@@ -95,6 +95,9 @@ MotionSpec ParseMotion(const YAML::Node& node, const std::string& file, const st
   s.angle_deg = m.Number("angle_deg", 0.0, -360.0, 360.0);
   s.hold_s = m.Number("hold_s", 0.0, 0.0, 60.0);
   if (m.Has("side")) s.side = m.Choice("side", "", {"left", "right", "both"});
+  // The prop a clip handles (lift_bottle), an index into props; ParseRoot checks it against
+  // the props once they are read (they come later in the file).
+  if (m.Has("prop")) s.prop = m.Integer("prop", -1, 0, 1000000);
   if (YAML::Node p = m.Node("path_xz_m")) {
     if (!p.IsSequence() || p.size() < 2) {
       throw ParseError(m.Error(p, "path_xz_m", "expected a list of at least two [x, z] points"));
@@ -336,6 +339,37 @@ CameraSpec ParseCamera(const YAML::Node& node, const std::string& file, const st
   return c;
 }
 
+// Which clips take `prop:` and what it may name: lift_bottle needs one, of a bottle; no other
+// clip takes one. Checked once props are read (people come first in a file).
+void CheckPropsHandled(const Scenario& s, const std::string& path) {
+  for (std::size_t i = 0; i < s.people.size(); ++i) {
+    for (std::size_t k = 0; k < s.people[i].motion.size(); ++k) {
+      const MotionSpec& m = s.people[i].motion[k];
+      const std::string where = path + ":" + std::to_string(m.line) + ": people[" + std::to_string(i) +
+                                "].motion[" + std::to_string(k) + "]";
+      const bool takes_prop = m.clip == "lift_bottle";
+      if (!takes_prop && m.prop >= 0) {
+        throw ParseError(where + ".prop: only clip lift_bottle takes a prop" +
+                         (m.clip.empty() ? std::string(" (this is a BVH motion)") : " (this is '" + m.clip + "')"));
+      }
+      if (!takes_prop) continue;
+      if (m.prop < 0) {
+        throw ParseError(where + ": clip lift_bottle needs 'prop: N', the index of the bottle in props (0-based)");
+      }
+      if (m.prop >= static_cast<int>(s.props.size())) {
+        throw ParseError(where + ".prop: " + std::to_string(m.prop) + " is not an index of props (the scenario has " +
+                         std::to_string(s.props.size()) + " prop" + (s.props.size() == 1 ? "" : "s") +
+                         (s.props.empty() ? ")" : ", 0 to " + std::to_string(s.props.size() - 1) + ")"));
+      }
+      const PropSpec& prop = s.props[static_cast<std::size_t>(m.prop)];
+      if (prop.kind != "bottle") {
+        throw ParseError(where + ".prop: props[" + std::to_string(m.prop) + "] is a '" + prop.kind +
+                         "'; lift_bottle lifts a bottle");
+      }
+    }
+  }
+}
+
 void ParseRoot(const YAML::Node& root, const std::string& path, Scenario* s) {
   CheckedMap m(root, path, "scenario");
   s->source_path = path;
@@ -434,6 +468,7 @@ void ParseRoot(const YAML::Node& root, const std::string& path, Scenario* s) {
       p.position_m = pm.Vector("position_m", p.position_m, 3, -50, 50);
       p.yaw_deg = pm.Number("yaw_deg", 0.0, -360, 360);
       if (pm.Has("color_rgb")) p.color_rgb = pm.Vector("color_rgb", Eigen::Vector3d::Zero(), 3, 0, 1);
+      p.in_empty_scene = pm.Bool("in_empty_scene", true);
       if (YAML::Node params = pm.Node("params")) {
         if (!params.IsMap()) throw ParseError(pm.Error(params, "params", "expected a mapping"));
         for (const auto& kv : params) {
@@ -480,6 +515,7 @@ void ParseRoot(const YAML::Node& root, const std::string& path, Scenario* s) {
   } else {
     s->cameras.push_back(CameraSpec{});
   }
+  CheckPropsHandled(*s, path);
   m.Finish();
 }
 

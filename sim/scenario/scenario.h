@@ -33,6 +33,9 @@ struct MotionSpec {
   std::string side;                  ///< "left", "right", "both" or empty (clip default)
   std::vector<Eigen::Vector2d> path_xz_m;  ///< floor path for walking clips, placement frame
   double hold_s = 0.0;               ///< hold time per step (head_turn, turn_in_place)
+  /// lift_bottle: the index (in Scenario::props, 0-based) of the bottle the hand grabs; -1 =
+  /// none. The parser checks that it names a bottle and that only lift_bottle has one.
+  int prop = -1;
   int first_frame = 0;               ///< BVH frame range
   int last_frame = -1;               ///< -1 = to the end
   /// BVH joints by avatar joint name (l_hip: "Thigh.L"), for rigs no built-in scheme knows
@@ -89,6 +92,10 @@ struct PropSpec {
   std::optional<Eigen::Vector3d> color_rgb;  ///< sRGB 0..1
   /// Door angle over time for an articulated prop: (time_s, angle_deg) keys, linear.
   std::vector<std::pair<double, double>> door_keys_deg;
+  /// Whether the prop is in the cameras' empty-scene frames (CameraSpec::background_frames).
+  /// false: it was put out after the background was learnt, so a tracker that learns its
+  /// background from those frames sees it as foreground (paper 002's bottles on the bar).
+  bool in_empty_scene = true;
   int line = 0;
 };
 

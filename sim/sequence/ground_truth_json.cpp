@@ -119,10 +119,27 @@ nlohmann::json FrameTruthToJson(const WorldFrame& frame) {
                           {"end_sites_world_m", sites},
                           {"views", views}});
   }
-  return json{{"frame", frame.index},
-              {"time_s", Round6(frame.time_s)},
-              {"cameras", cams},
-              {"people", people}};
+  json out{{"frame", frame.index}, {"time_s", Round6(frame.time_s)}, {"cameras", cams}, {"people", people}};
+  // Only a scenario with bottles has objects: every other sequence's lines are as before.
+  if (!frame.objects.empty()) {
+    json objects = json::array();
+    for (const ObjectTruth& o : frame.objects) {
+      json views = json::object();
+      for (std::size_t ci = 0; ci < o.views.size() && ci < frame.cameras.size(); ++ci) {
+        views[frame.cameras[ci].name] =
+            json{{"box", Box(o.views[ci].box)}, {"visible_pixels", o.views[ci].visible_pixels}};
+      }
+      objects.push_back(json{{"object_id", o.object_id},
+                             {"prop", o.prop_index},
+                             {"kind", o.kind},
+                             {"in_empty_scene", o.in_empty_scene},
+                             {"held_by", o.held_by},
+                             {"T_world_object", TransformToJson(o.T_world_object)},
+                             {"views", views}});
+    }
+    out["objects"] = std::move(objects);
+  }
+  return out;
 }
 
 // ---- Reading back -----------------------------------------------------------------------
@@ -299,6 +316,56 @@ bool PersonFromJson(const json& value, const std::string& key,
   return true;
 }
 
+bool ObjectFromJson(const json& value, const std::string& key, const std::vector<std::string>& camera_names,
+                    ObjectTruth* o, std::string* error) {
+  const std::initializer_list<const char*> keys = {"object_id", "prop", "kind", "in_empty_scene",
+                                                   "held_by", "T_world_object", "views"};
+  if (!JsonCheckObject(value, key, keys, keys, error) ||
+      !JsonInt(value["object_id"], JsonKey(key, "object_id"), &o->object_id, error) ||
+      !JsonInt(value["prop"], JsonKey(key, "prop"), &o->prop_index, error) ||
+      !JsonString(value["kind"], JsonKey(key, "kind"), &o->kind, error) ||
+      !JsonBool(value["in_empty_scene"], JsonKey(key, "in_empty_scene"), &o->in_empty_scene, error) ||
+      !JsonInt(value["held_by"], JsonKey(key, "held_by"), &o->held_by, error) ||
+      !TransformFromJson(value["T_world_object"], JsonKey(key, "T_world_object"), &o->T_world_object, error)) {
+    return false;
+  }
+  if (o->object_id < 1 || o->object_id > 255) {
+    return JsonFail(JsonKey(key, "object_id"), "an object id from 1 to 255", value["object_id"], error);
+  }
+  if (o->prop_index < 0) return JsonFail(JsonKey(key, "prop"), "a prop index >= 0", value["prop"], error);
+  if (o->held_by < 0) return JsonFail(JsonKey(key, "held_by"), "a person id, or 0 for none", value["held_by"], error);
+  const json& views = value["views"];
+  const std::string views_key = JsonKey(key, "views");
+  if (!JsonIsObject(views, views_key, error)) return false;
+  o->views.resize(camera_names.size());
+  for (std::size_t ci = 0; ci < camera_names.size(); ++ci) {
+    const json* view = JsonMember(views, views_key, camera_names[ci].c_str(), "the object's view from that camera", error);
+    const std::string view_key = JsonKey(views_key, camera_names[ci]);
+    if (!view || !JsonCheckObject(*view, view_key, {"box", "visible_pixels"}, {"box", "visible_pixels"}, error) ||
+        !BoxFromJson((*view)["box"], JsonKey(view_key, "box"), &o->views[ci].box, error) ||
+        !JsonInt((*view)["visible_pixels"], JsonKey(view_key, "visible_pixels"), &o->views[ci].visible_pixels, error)) {
+      return false;
+    }
+    if (o->views[ci].visible_pixels < 0) {
+      return JsonFail(JsonKey(view_key, "visible_pixels"), "a pixel count >= 0", (*view)["visible_pixels"], error);
+    }
+    if ((o->views[ci].visible_pixels > 0) != (o->views[ci].box.area() > 0)) {
+      return JsonFail(view_key, "a box exactly when visible_pixels > 0", *view, error);
+    }
+  }
+  if (views.size() != camera_names.size()) {
+    for (const auto& item : views.items()) {
+      bool known = false;
+      for (const std::string& name : camera_names) known = known || item.key() == name;
+      if (!known) {
+        *error = JsonKey(views_key, item.key()) + ": not a camera of the sequence";
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 bool PoseFromJson(const json& value, const std::string& key, common::BodyPose* out,
@@ -409,7 +476,7 @@ bool TransformFromJson(const json& value, const std::string& key, Eigen::Isometr
 
 bool FrameTruthFromJson(const json& line, const std::vector<std::string>& camera_names,
                         WorldFrame* out, std::string* error) {
-  if (!JsonCheckObject(line, "", {"frame", "time_s", "cameras", "people"},
+  if (!JsonCheckObject(line, "", {"frame", "time_s", "cameras", "people", "objects"},
                        {"frame", "time_s", "cameras", "people"}, error) ||
       !JsonInt(line["frame"], "frame", &out->index, error) ||
       !JsonNumber(line["time_s"], "time_s", &out->time_s, error)) {
@@ -445,6 +512,23 @@ bool FrameTruthFromJson(const json& line, const std::vector<std::string>& camera
   for (std::size_t i = 0; i < people.size(); ++i) {
     if (!PersonFromJson(people[i], JsonIndexKey("people", i), camera_names, &out->people[i], error))
       return false;
+  }
+  // Absent for a sequence without bottles (and in files from before objects existed).
+  out->objects.clear();
+  if (line.contains("objects")) {
+    const json& objects = line["objects"];
+    if (!objects.is_array()) return JsonFail("objects", "an array", objects, error);
+    out->objects.resize(objects.size());
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+      if (!ObjectFromJson(objects[i], JsonIndexKey("objects", i), camera_names, &out->objects[i], error))
+        return false;
+      for (std::size_t k = 0; k < i; ++k) {
+        if (out->objects[k].object_id == out->objects[i].object_id) {
+          return JsonFail(JsonKey(JsonIndexKey("objects", i), "object_id"), "an id no other object of the frame has",
+                          objects[i]["object_id"], error);
+        }
+      }
+    }
   }
   return true;
 }

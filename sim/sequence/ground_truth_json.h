@@ -20,7 +20,10 @@ double Round6(double v);
 nlohmann::json PoseToJson(const common::BodyPose& pose);
 nlohmann::json CameraToJson(const common::CameraModel& model);
 nlohmann::json TransformToJson(const Eigen::Isometry3d& T);
-/// The frame's ground truth: time, cameras' poses, and every person with their views.
+/// The frame's ground truth: time, cameras' poses, every person with their views, and, only
+/// when the scenario has bottles, "objects": per bottle (ObjectTruth) {"object_id", "prop",
+/// "kind", "in_empty_scene", "held_by", "T_world_object" (4x4 rows), "views": {CAMERA: {"box":
+/// [x, y, width, height] of the visible pixels or null, "visible_pixels"}}}.
 nlohmann::json FrameTruthToJson(const WorldFrame& frame);
 
 bool PoseFromJson(const nlohmann::json& value, const std::string& key, common::BodyPose* out,
@@ -33,7 +36,8 @@ bool TransformFromJson(const nlohmann::json& value, const std::string& key,
                        Eigen::Isometry3d* out, std::string* error);
 /// The inverse of FrameTruthToJson. camera_names gives the cameras' order (the file keys them
 /// by name): out->cameras is resized to it and each camera's name, T_world_camera and tilt_rad
-/// are set (model and images are left as they are); out->index, time_s and people are replaced,
+/// are set (model and images are left as they are); out->index, time_s, people and objects
+/// (empty when the line has none) are replaced,
 /// reusing out's storage. Joints outside the image (joints_px null) get pixel (0, 0); absent
 /// boxes are empty rectangles. Every view named in camera_names must be present.
 bool FrameTruthFromJson(const nlohmann::json& line, const std::vector<std::string>& camera_names,

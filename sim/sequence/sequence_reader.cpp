@@ -281,7 +281,7 @@ std::vector<std::string> SequenceReader::CameraNames() const {
 std::string SequenceReader::FramePath(const std::string& camera, const char* kind,
                                       int index) const {
   const bool png = std::string(kind) == "color" || std::string(kind) == "part_id" ||
-                   std::string(kind) == "person_id";
+                   std::string(kind) == "person_id" || std::string(kind) == "object_id";
   return (fs::path(dir_) / camera / kind / FrameFile(index, png ? "png" : "f32")).string();
 }
 
@@ -577,6 +577,11 @@ std::unique_ptr<SequenceReader> SequenceReader::Open(const std::string& dir, std
         return nullptr;
     }
   }
+  // Object ids exist for a sequence with bottles (SequenceWriter), in every camera or none.
+  if (r->has_ground_truth_ && !r->cameras_.empty()) {
+    std::error_code ec;
+    r->has_object_ids_ = fs::is_directory(fs::path(r->dir_) / r->cameras_.front().name / "object_id", ec);
+  }
   for (int i = 0; i < frames; ++i) {
     for (const SequenceCamera& c : r->cameras_) {
       const std::uintmax_t depth_bytes =
@@ -588,7 +593,8 @@ std::unique_ptr<SequenceReader> SequenceReader::Open(const std::string& dir, std
       if (c.depth && !CheckFile(r->FramePath(c.name, "truth_depth_m", i), depth_bytes, error))
         return nullptr;
       if (!CheckFile(r->FramePath(c.name, "part_id", i), 0, error) ||
-          !CheckFile(r->FramePath(c.name, "person_id", i), 0, error)) {
+          !CheckFile(r->FramePath(c.name, "person_id", i), 0, error) ||
+          (r->has_object_ids_ && !CheckFile(r->FramePath(c.name, "object_id", i), 0, error))) {
         return nullptr;
       }
     }
@@ -679,10 +685,16 @@ bool SequenceReader::ReadFrame(int index, bool truth, WorldFrame* out, std::stri
                    error)) {
         return false;
       }
+      if (has_object_ids_) {
+        if (!ReadPng(FramePath(sc.name, "object_id", index), CV_8UC1, size, &c.exact.object_id, error)) return false;
+      } else {
+        c.exact.object_id.release();
+      }
     } else {
       c.exact.depth_m.release();
       c.exact.part_id.release();
       c.exact.person_id.release();
+      c.exact.object_id.release();
     }
   }
   return true;

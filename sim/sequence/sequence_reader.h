@@ -73,8 +73,9 @@ class SequenceReader {
   /// and, per camera, name, model, T_world_camera, tilt_rad, bgr (CV_8UC3) and depth_m
   /// (CV_32F metres; empty for a camera without depth) and detections (the channels
   /// SequenceCamera::detectors names, nullopt for the others). With ground truth also
-  /// out->people and exact.depth_m (depth cameras), exact.part_id and exact.person_id; exact.bgr stays
-  /// empty (the noise-free colour is not stored). Without ground truth out->people is empty
+  /// out->people, out->objects and exact.depth_m (depth cameras), exact.part_id,
+  /// exact.person_id and (a sequence with bottles) exact.object_id; exact.bgr stays empty (the
+  /// noise-free colour is not stored). Without ground truth out->people is empty
   /// and so is exact.
   bool Read(int index, WorldFrame* out, std::string* error);
 
@@ -108,6 +109,7 @@ class SequenceReader {
   double fps_ = 0.0;
   std::vector<SequenceCamera> cameras_;
   bool has_ground_truth_ = false;
+  bool has_object_ids_ = false;  ///< <camera>/object_id/ exists (a sequence with bottles)
   std::string renderer_description_, sequence_hash_, observation_hash_;
   std::vector<FramePoses> frames_;
   /// detections_[camera][frame], read and checked by Open.

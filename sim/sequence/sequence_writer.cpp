@@ -259,6 +259,7 @@ std::unique_ptr<SequenceWriter> SequenceWriter::Open(const std::string& dir,
       if (depth && !c.sensor.depth) continue;
       fs::create_directories(fs::path(w->tmp_dir_) / c.name / sub, ec);
     }
+    if (options.ground_truth && NumObjects(scenario) > 0) fs::create_directories(fs::path(w->tmp_dir_) / c.name / "object_id", ec);
     if (c.detectors.openpose_body25) fs::create_directories(fs::path(w->tmp_dir_) / c.name / OpenPoseFolderName(), ec);
     w->kinect_paths_.push_back((fs::path(w->tmp_dir_) / c.name / KinectSkeletonFileName()).string());
     w->kinect_.push_back(c.detectors.kinect_skeleton
@@ -394,6 +395,11 @@ bool SequenceWriter::Write(const WorldFrame& frame, std::string* error) {
       HashMat(c.exact.person_id, &sha_);
       if (!WritePng(cam / "part_id" / FrameName(frame.index, "png"), c.exact.part_id, options_.png_compression, error)) return false;
       if (!WritePng(cam / "person_id" / FrameName(frame.index, "png"), c.exact.person_id, options_.png_compression, error)) return false;
+      // Only a scenario with bottles has object ids: every other sequence hashes as before.
+      if (NumObjects(scenario_) > 0) {
+        HashMat(c.exact.object_id, &sha_);
+        if (!WritePng(cam / "object_id" / FrameName(frame.index, "png"), c.exact.object_id, options_.png_compression, error)) return false;
+      }
     }
     if (frames_written_ == 0 && !WriteCalibration(cam / "calibration.yaml", c, error)) return false;
   }

@@ -15,6 +15,8 @@
 //   DIR/<camera>/depth_m/NNNNNN.f32      raw float32 little-endian metres, row-major, W*H
 //   DIR/<camera>/truth_depth_m/NNNNNN.f32  exact depth (ground truth)
 //   DIR/<camera>/part_id/NNNNNN.png, person_id/NNNNNN.png   8-bit labels (ground truth)
+//   DIR/<camera>/object_id/NNNNNN.png    8-bit object ids (ObjectTruth::object_id, 0 = none;
+//                                ground truth), only for a scenario with bottles
 //   DIR/<camera>/background/color/NNNNNN.png     the camera's empty-scene frames (scenario
 //   DIR/<camera>/background/depth_mm/NNNNNN.png  background_frames: N; World::RenderBackground),
 //   DIR/<camera>/background/depth_m/NNNNNN.f32   k = 0..N-1, in the frames' formats; depth only
@@ -34,7 +36,8 @@
 //
 // The sequence hash is SHA-256 over, first, the background frames (per camera in order, per
 // k, HashCameraObservation: colour then depth), then, per frame and camera in order, the raw
-// bytes of colour, depth, exact depth and label images, then the frame's ground-truth line; it
+// bytes of colour, depth, exact depth and label images (part, person, and object ids when the
+// scenario has bottles), then the frame's ground-truth line; it
 // does not depend on the PNG encoder. The observation hash covers only what an estimator sees:
 // the background frames as above (HashBackground), then per frame HashFrameObservation (each
 // camera's images, then each camera's detections; the sequence hash takes the detections after

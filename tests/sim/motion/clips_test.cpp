@@ -59,6 +59,7 @@ TEST(ClipsTest, EveryClipBuildsSamplesFiniteWithinLimits) {
     ClipParams p;
     p.name = name;
     if (name == "follow_path") p.path_xz_m = {{0, 0}, {1, 2}, {-1, 3}};
+    if (name == "lift_bottle") p.prop = ClipProp{Eigen::Vector3d(-0.1, 1.0, 0.6), 0.3, 0.035};
     auto m = Clip(p);
     ASSERT_TRUE(m) << name;
     EXPECT_EQ(m->Name(), name);
@@ -413,6 +414,73 @@ TEST(ClipsTest, DurationOverrideAndScaledBody) {
   ASSERT_TRUE(m) << error;
   const auto s = common::ForwardKinematics(common::MakeSkeleton(small.Lengths()), m->Sample(1.0));
   EXPECT_NEAR(LowestFoot(s), 0, 0.02);
+}
+
+}  // namespace
+}  // namespace posebench::sim
+
+namespace posebench::sim {
+namespace {
+
+// The palm (half-way along the hand) of one side.
+Eigen::Vector3d Palm(const common::SkeletonState& s, bool left) {
+  const Eigen::Vector3d w = s.Position(left ? Joint::kLWrist : Joint::kRWrist);
+  return w + 0.5 * (s.end_site_world_m[Index(left ? EndSite::kLHandTip : EndSite::kRHandTip)] - w);
+}
+
+TEST(ClipsTest, LiftBottleGraspsTheBottleAndPutsItBackFromTheSamePose) {
+  const auto model = common::MakeSkeleton(Lengths175());
+  for (const bool left : {false, true}) {
+    ClipParams p;
+    p.name = "lift_bottle";
+    p.side = left ? "left" : "right";
+    p.hold_s = 1.0;
+    // A bottle on a bar 0.75 m in front (the lean is needed) and to the hand's side.
+    p.prop = ClipProp{Eigen::Vector3d(left ? 0.12 : -0.12, 1.05, 0.75), 0.3, 0.035};
+    std::string error;
+    ClipGrasp grasp;
+    auto m = MakeClip(p, Lengths175(), &error, &grasp);
+    ASSERT_TRUE(m) << error;
+    ASSERT_TRUE(grasp.holds);
+    EXPECT_EQ(grasp.left, left);
+    EXPECT_GT(grasp.grasp_s, 0.5);
+    EXPECT_GT(grasp.release_s, grasp.grasp_s + 1.0 + 2.0);  // grip, lift, hold 1 s, lower
+    EXPECT_LT(grasp.release_s, m->DurationS());
+    // At the grasp the palm is at the bottle's near side, 40 % up.
+    const Eigen::Vector3d grip = p.prop->position_m + Eigen::Vector3d(0, 0.4 * 0.3, 0);
+    const auto at_grasp = common::ForwardKinematics(model, m->Sample(grasp.grasp_s));
+    EXPECT_LT((Palm(at_grasp, left) - grip).norm(), 0.035 + 0.03) << p.side;
+    // The same pose at the grasp and the release: a bottle carried rigidly is put back where
+    // it stood.
+    const BodyPose a = m->Sample(grasp.grasp_s), b = m->Sample(grasp.release_s);
+    EXPECT_EQ(a.root_position_m, b.root_position_m);
+    EXPECT_EQ(a.root_rotation.coeffs(), b.root_rotation.coeffs());
+    for (int d = 0; d < common::kNumDof; ++d) EXPECT_EQ(a.dof_rad[d], b.dof_rad[d]) << d;
+    // Lifted: the palm near the face, above the grip.
+    const auto lifted = common::ForwardKinematics(model, m->Sample(0.5 * (grasp.grasp_s + grasp.release_s)));
+    EXPECT_GT(Palm(lifted, left).y(), grip.y() + 0.2);
+    EXPECT_LT((Palm(lifted, left) - lifted.Position(Joint::kSkullbase)).norm(), 0.45);
+    // It starts and ends at the origin facing +Z, at rest.
+    const BodyPose first = m->Sample(0.0), last = m->Sample(m->DurationS());
+    EXPECT_NEAR(first.root_position_m.x(), 0.0, 1e-12);
+    EXPECT_NEAR(first.root_position_m.z(), 0.0, 1e-12);
+    for (int d = 0; d < common::kNumDof; ++d) EXPECT_NEAR(first.dof_rad[d], last.dof_rad[d], 1e-12) << d;
+  }
+}
+
+TEST(ClipsTest, LiftBottleOutOfReachOrWithoutABottleNamesProp) {
+  ClipParams p;
+  p.name = "lift_bottle";
+  std::string error;
+  EXPECT_FALSE(MakeClip(p, Lengths175(), &error));
+  EXPECT_NE(error.find("clip 'lift_bottle': prop:"), std::string::npos) << error;
+  p.prop = ClipProp{Eigen::Vector3d(-0.1, 1.05, 1.6), 0.3, 0.035};  // 1.6 m away
+  EXPECT_FALSE(MakeClip(p, Lengths175(), &error));
+  EXPECT_NE(error.find("prop: the bottle is out of reach of the right hand"), std::string::npos) << error;
+  p.prop = ClipProp{Eigen::Vector3d(-0.1, 1.05, 0.6), 0.3, 0.035};
+  p.duration_s = 3.0;  // shorter than the lift
+  EXPECT_FALSE(MakeClip(p, Lengths175(), &error));
+  EXPECT_NE(error.find("duration_s"), std::string::npos) << error;
 }
 
 }  // namespace

@@ -290,3 +290,46 @@ TEST(ScenarioTest, AStrayCommaIsASyntaxErrorNotEndlessDocuments) {
 
 }  // namespace
 }  // namespace posebench::sim
+
+namespace posebench::sim {
+namespace {
+
+TEST(ScenarioTest, InEmptySceneAndLiftBottlePropsAreParsedAndChecked) {
+  const std::string props =
+      "props:\n"
+      "  - {kind: table, position_m: [0, 0, 1]}\n"
+      "  - {kind: bottle, position_m: [0, 0.75, 0.8], in_empty_scene: false}\n";
+  Scenario s;
+  std::string error;
+  ASSERT_TRUE(ParseScenario("people:\n  - motion:\n      - {clip: lift_bottle, side: left, prop: 1, hold_s: 1}\n" + props,
+                            "test.yaml", &s, &error))
+      << error;
+  EXPECT_TRUE(s.props[0].in_empty_scene);  // the default: nothing else changes
+  EXPECT_FALSE(s.props[1].in_empty_scene);
+  EXPECT_EQ(s.people[0].motion[0].prop, 1);
+  EXPECT_EQ(s.people[0].motion[0].clip, "lift_bottle");
+
+  const std::string bad_flag = ParseError("props:\n  - {kind: bottle, in_empty_scene: maybe}\n");
+  EXPECT_NE(bad_flag.find("test.yaml:2"), std::string::npos) << bad_flag;
+  EXPECT_NE(bad_flag.find("in_empty_scene"), std::string::npos) << bad_flag;
+  const std::string missing = ParseError("people:\n  - motion:\n      - {clip: lift_bottle}\n" + props);
+  EXPECT_NE(missing.find("test.yaml:3: people[0].motion[0]: clip lift_bottle needs 'prop: N'"), std::string::npos)
+      << missing;
+  const std::string range = ParseError("people:\n  - motion:\n      - {clip: lift_bottle, prop: 2}\n" + props);
+  EXPECT_NE(range.find("people[0].motion[0].prop: 2 is not an index of props (the scenario has 2 props, 0 to 1)"),
+            std::string::npos)
+      << range;
+  const std::string table = ParseError("people:\n  - motion:\n      - {clip: lift_bottle, prop: 0}\n" + props);
+  EXPECT_NE(table.find("people[0].motion[0].prop: props[0] is a 'table'; lift_bottle lifts a bottle"),
+            std::string::npos)
+      << table;
+  const std::string other = ParseError("people:\n  - motion:\n      - {clip: wave, prop: 1}\n" + props);
+  EXPECT_NE(other.find("people[0].motion[0].prop: only clip lift_bottle takes a prop (this is 'wave')"),
+            std::string::npos)
+      << other;
+  const std::string negative = ParseError("people:\n  - motion:\n      - {clip: lift_bottle, prop: -1}\n" + props);
+  EXPECT_NE(negative.find("prop"), std::string::npos) << negative;
+}
+
+}  // namespace
+}  // namespace posebench::sim
