@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <cstdio>
 #include <filesystem>
@@ -157,14 +158,13 @@ bool AllNames(const json& value, const std::string& key, int n, NameOf name_of, 
 }
 
 std::string BlobClassList() {
-  return NameList(common::kNumBlobClasses, [](int c) {
-    return common::BlobClassName(static_cast<common::BlobClass>(c));
-  });
+  return NameList(static_cast<int>(std::size(common::kAllBlobClasses)),
+                  [](int c) { return common::BlobClassName(common::kAllBlobClasses[c]); });
 }
 
 bool BlobFromJson(const json& value, const std::string& key, common::TrackedBlob* blob,
                   std::string* error) {
-  if (!sim::JsonCheckObject(value, key, {"track_id", "camera", "centre_px", "class"},
+  if (!sim::JsonCheckObject(value, key, {"track_id", "camera", "centre_px", "class", "colour_class"},
                             {"track_id", "centre_px", "class"}, error) ||
       !JsonInt(value["track_id"], JsonKey(key, "track_id"), &blob->track_id, error)) {
     return false;
@@ -181,6 +181,21 @@ bool BlobFromJson(const json& value, const std::string& key, common::TrackedBlob
       name.is_string() ? common::BlobClassFromName(name.get<std::string>()) : std::nullopt;
   if (!blob_class) return JsonFail(JsonKey(key, "class"), "one of " + BlobClassList(), name, error);
   blob->blob_class = *blob_class;
+  // An object's colour class (the method's own index, >= 0) is required; a skin blob has none.
+  blob->colour_class = -1;
+  if (*blob_class == common::BlobClass::kObject) {
+    if (!value.contains("colour_class")) {
+      *error = JsonKey(key, "colour_class") + ": missing (an object blob names its colour class, an index >= 0)";
+      return false;
+    }
+    if (!JsonInt(value["colour_class"], JsonKey(key, "colour_class"), &blob->colour_class, error)) return false;
+    if (blob->colour_class < 0) {
+      return JsonFail(JsonKey(key, "colour_class"), "a colour class index >= 0", value["colour_class"], error);
+    }
+  } else if (value.contains("colour_class")) {
+    return JsonFail(JsonKey(key, "colour_class"), "no colour_class (only object blobs have one)", value["colour_class"],
+                    error);
+  }
   return true;
 }
 
@@ -376,6 +391,20 @@ bool EstimateToJson(int frame, const common::Estimate& e, common::Outputs output
       if (!finite(b.centre_px.x(), &x) || !finite(b.centre_px.y(), &y)) return false;
       blob["centre_px"] = ordered_json::array({x, y});
       blob["class"] = common::BlobClassName(b.blob_class);
+      // Only objects have a colour class; skin blobs' lines are as they always were.
+      if (b.blob_class == common::BlobClass::kObject) {
+        if (b.colour_class < 0) {
+          *error = at + "blobs: an object blob (track " + std::to_string(b.track_id) +
+                   ") needs its colour_class (>= 0)";
+          return false;
+        }
+        blob["colour_class"] = b.colour_class;
+      } else if (b.colour_class != -1) {
+        *error = at + "blobs: a " + common::BlobClassName(b.blob_class) + " blob (track " +
+                 std::to_string(b.track_id) + ") has colour_class " + std::to_string(b.colour_class) +
+                 "; only object blobs have one (-1 otherwise)";
+        return false;
+      }
       blobs.push_back(blob);
     }
     line["blobs"] = blobs;

@@ -258,7 +258,8 @@ int ExecuteRun(const RunPlan& plan) {
         } else if (f.name.find(".mean_error_") != std::string::npos && f.name.find('.') == f.name.rfind('.')) {
           std::snprintf(buf, sizeof(buf), "%s %.3g %s", f.name.c_str(), f.value, f.unit.c_str());
         } else if (f.name == "posture.accuracy_percent" || f.name == "head_yaw.success_percent" ||
-                   f.name == "blobs.face_detection_rate_percent" || f.name == "blobs.classification_accuracy_percent") {
+                   f.name == "blobs.face_detection_rate_percent" || f.name == "blobs.classification_accuracy_percent" ||
+                   f.name == "objects.detection_rate_percent" || f.name == "objects.worst_detection_rate_percent") {
           std::snprintf(buf, sizeof(buf), "%s %.1f %%", f.name.c_str(), f.value);
         }
         if (buf[0]) main += (main.empty() ? "" : ", ") + std::string(buf);

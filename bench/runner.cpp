@@ -239,7 +239,7 @@ bool RunSequence(FrameSource& source, const std::vector<EstimatorSpec>& specs,
         r.frame_ms.push_back(MsSince(t0));
         const int num_cameras = static_cast<int>(observation.cameras.size());
         std::string score_error;
-        if (!r.scorer->Add(frame.index, estimate, frame.people, num_cameras, &score_error)) {
+        if (!r.scorer->Add(frame.index, estimate, frame.people, frame.objects, num_cameras, &score_error)) {
           // The estimator broke its contract: the run fails rather than score it (Abort stops
           // the producer; the next AcquireReady ends this loop).
           consumer_error = r.name + " on " + result.scenario + ", " + score_error;

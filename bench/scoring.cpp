@@ -40,6 +40,10 @@ bool ScoringOptions::IsValid(std::string* error) const {
     *error = "fps: expected a value > 0";
     return false;
   }
+  if (min_object_pixels < 1) {
+    *error = "min_object_pixels: expected a value >= 1";
+    return false;
+  }
   return true;
 }
 
@@ -115,6 +119,13 @@ double SequenceScorer::MatchDistance(const common::PersonEstimate& e, const sim:
 
 bool SequenceScorer::Add(int frame_index, const std::optional<common::Estimate>& estimate,
                          const std::vector<sim::PersonTruth>& people, int num_cameras, std::string* error) {
+  static const std::vector<sim::ObjectTruth> kNoObjects;
+  return Add(frame_index, estimate, people, kNoObjects, num_cameras, error);
+}
+
+bool SequenceScorer::Add(int frame_index, const std::optional<common::Estimate>& estimate,
+                         const std::vector<sim::PersonTruth>& people, const std::vector<sim::ObjectTruth>& objects,
+                         int num_cameras, std::string* error) {
   const bool valid = estimate && estimate->valid;
   if (valid) {
     auto bad_camera = [&](int index, const std::string& what) {
@@ -244,11 +255,42 @@ bool SequenceScorer::Add(int frame_index, const std::optional<common::Estimate>&
     if (valid) {
       f.blobs.emplace();
       for (const common::TrackedBlob& b : estimate->blobs) {
-        f.blobs->push_back({b.track_id, b.blob_class, b.centre_px, b.camera_index});
+        if (common::IsSkinBlobClass(b.blob_class)) f.blobs->push_back({b.track_id, b.blob_class, b.centre_px, b.camera_index});
       }
     }
     f.blobs_matched = static_cast<int>(
         blob_matcher_.Next(f.blobs_truth, f.blobs ? *f.blobs : std::vector<metrics::EstimatedBlob>{}).size());
+
+    // Objects put out after the empty scene, in every camera where enough of them shows.
+    bool any_scored = false;
+    for (const sim::ObjectTruth& o : objects) {
+      if (o.in_empty_scene) continue;
+      any_scored = true;
+      assert(static_cast<int>(o.views.size()) == num_cameras);
+      for (int camera = 0; camera < static_cast<int>(o.views.size()); ++camera) {
+        const sim::ObjectView& v = o.views[static_cast<std::size_t>(camera)];
+        if (v.visible_pixels < options_.min_object_pixels || v.box.empty()) continue;
+        metrics::TrueBlob t;
+        t.id = camera * 256 + o.object_id;
+        t.blob_class = common::BlobClass::kObject;
+        t.box_min_px = Eigen::Vector2d(v.box.x, v.box.y);
+        t.box_max_px = Eigen::Vector2d(v.box.x + v.box.width, v.box.y + v.box.height);
+        t.camera = camera;
+        t.object_id = o.object_id;
+        f.objects_truth.push_back(t);
+      }
+    }
+    scores_objects_ = scores_objects_ || any_scored;
+    if (any_scored) {
+      if (valid) {
+        f.objects.emplace();
+        for (const common::TrackedBlob& b : estimate->blobs) {
+          if (b.blob_class == common::BlobClass::kObject) f.objects->push_back({b.track_id, b.blob_class, b.centre_px, b.camera_index});
+        }
+      }
+      f.objects_matched = static_cast<int>(
+          object_matcher_.Next(f.objects_truth, f.objects ? *f.objects : std::vector<metrics::EstimatedBlob>{}).size());
+    }
   }
   frames_.push_back(std::move(f));
   return true;
@@ -469,6 +511,19 @@ std::vector<Figure> SequenceScorer::Summary() const {
     out.push_back({"blobs.identity_switches_per_person_minute",
                    person_minutes > 0.0 ? s.identity_switches / person_minutes : metrics::kNaN, "switches/min", true});
   }
+  if (common::Has(outputs_, Output::kBlobs) && scores_objects_) {
+    std::vector<std::optional<std::vector<metrics::EstimatedBlob>>> e;
+    std::vector<std::vector<metrics::TrueBlob>> t;
+    for (const Frame& f : frames_) {
+      e.push_back(f.objects);
+      t.push_back(f.objects_truth);
+    }
+    const auto s = metrics::ObjectTracking(e, t);
+    out.push_back({"objects.detection_rate_percent", s.detection_rate_percent, "%", false});
+    out.push_back({"objects.worst_detection_rate_percent", s.worst_detection_rate_percent, "%", false});
+    out.push_back({"objects.precision_percent", s.precision_percent, "%", false});
+    out.push_back({"objects.identity_switches", static_cast<double>(s.identity_switches), "switches", true});
+  }
   return out;
 }
 
@@ -572,6 +627,10 @@ nlohmann::json SequenceScorer::FrameJson(int index) const {
   if (common::Has(outputs_, Output::kBlobs)) {
     j["blobs_true"] = f.blobs_truth.size();
     if (f.blobs) j["blobs_matched"] = f.blobs_matched;
+    if (scores_objects_) {
+      j["objects_true"] = f.objects_truth.size();
+      if (f.objects) j["objects_matched"] = f.objects_matched;
+    }
   }
   return j;
 }

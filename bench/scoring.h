@@ -34,9 +34,19 @@
 //
 // Blobs (paper 002, bench/metrics/blobs.h) are matched on their own: the truth is the face,
 // left-hand and right-hand boxes of EVERY person in every camera (empty boxes skipped), and the
-// estimate is the valid estimate's blobs. Blob figures are over all frames: a person out of
-// view simply has no true blobs, and a frame without a valid estimate leaves its true blobs
-// missed.
+// estimate is the valid estimate's skin blobs (kFace, kLeftHand, kRightHand; object blobs
+// are left out, so the skin figures do not depend on them). Blob figures are over all frames:
+// a person out of view simply has no true blobs, and a frame without a valid estimate leaves
+// its true blobs missed.
+//
+// Objects (paper 002, section II-B: the coloured bottles; metrics::ObjectTracking) are scored
+// for an estimator that gives blobs on a sequence with objects put out after the empty scene
+// (sim::ObjectTruth::in_empty_scene false: one in the empty-scene frames is background to a
+// tracker that learns its background from them, and is not scored). The truth is each such
+// object in each camera where at least min_object_pixels of it are visible (the box of its
+// visible pixels), the estimate the valid estimate's kObject blobs; figures "objects.*"
+// (detection rate over visible object views, the least-tracked object's rate, precision,
+// identity switches), absent on every other sequence.
 #pragma once
 
 #include <map>
@@ -89,6 +99,12 @@ struct ScoringOptions {
   /// per person and minute, paper 002's "at most one per person per minute"). The runner sets
   /// it from the sequence.
   double fps = 15.0;
+  /// An object view counts as visible (to be found) with at least this many visible pixels:
+  /// 60, the smallest blob paper 002's tracker keeps (skin_tracker's min_blob_area_px at
+  /// 640x480, an 8 x 8 patch): a bottle showing fewer pixels (a sliver past a hand or a head)
+  /// is not there to find for a blob tracker, and counting it would score occlusion, not
+  /// tracking. A bottle in full view from the bar's Kinect has about 1000-2000.
+  int min_object_pixels = 60;
   bool IsValid(std::string* error) const;
 };
 
@@ -102,6 +118,11 @@ class SequenceScorer {
   /// outside [0, num_cameras): error then says which frame and index.
   bool Add(int frame_index, const std::optional<common::Estimate>& estimate,
            const std::vector<sim::PersonTruth>& people, int num_cameras, std::string* error);
+  /// The same with the frame's objects (sim::WorldFrame::objects; one view per camera), for
+  /// the object figures.
+  bool Add(int frame_index, const std::optional<common::Estimate>& estimate,
+           const std::vector<sim::PersonTruth>& people, const std::vector<sim::ObjectTruth>& objects,
+           int num_cameras, std::string* error);
 
   int frames() const { return static_cast<int>(frames_.size()); }
   /// Named summary figures, in a fixed order.
@@ -168,6 +189,9 @@ class SequenceScorer {
     std::vector<metrics::TrueBlob> blobs_truth;  ///< every person's, in every camera
     std::optional<std::vector<metrics::EstimatedBlob>> blobs;  ///< nullopt without an estimate
     int blobs_matched = 0;  ///< by blob_matcher_, in frame order (as the summary matches)
+    std::vector<metrics::TrueBlob> objects_truth;  ///< visible scored objects, every camera
+    std::optional<std::vector<metrics::EstimatedBlob>> objects;  ///< kObject blobs
+    int objects_matched = 0;  ///< by object_matcher_
   };
   /// The gate-relative distance of estimate e from true person p (people_tracking.h).
   double MatchDistance(const common::PersonEstimate& e, const sim::PersonTruth& p,
@@ -180,6 +204,10 @@ class SequenceScorer {
   std::vector<Frame> frames_;
   metrics::PeopleTrackingScorer tracking_;
   metrics::SequenceBlobMatcher blob_matcher_;
+  metrics::SequenceBlobMatcher object_matcher_;
+  /// Whether any frame had an object to score (not in the empty scene): the object figures
+  /// exist only then.
+  bool scores_objects_ = false;
 };
 
 /// The name of paper 002's head-yaw success figure for the bin [lower, upper) of |true yaw|,

@@ -45,15 +45,26 @@ inline constexpr Output kAllOutputs[] = {Output::kTorsoYaw, Output::kHeadYaw,
                                          Output::kFloorPosition, Output::kPosture,
                                          Output::kBlobs, Output::kImageJoints};
 
-/// Paper 002's skin-blob classes. "Left" and "right" are the person's own, not the image's.
-enum class BlobClass : std::uint8_t { kFace, kLeftHand, kRightHand };
+/// Paper 002's blob classes: the three skin classes (section II-A, C), then kObject, a
+/// coloured object tracked by colour classes (section II-B: the bottles at a bar). "Left" and
+/// "right" are the person's own, not the image's.
+enum class BlobClass : std::uint8_t { kFace, kLeftHand, kRightHand, kObject };
+/// The skin classes, kFace to kRightHand (values 0 to 2): every per-class skin figure, the skin
+/// tracker's beliefs and its confusion matrix count these; kObject is not one of them.
 inline constexpr int kNumBlobClasses = 3;
-/// Stable names ("face", "left_hand", "right_hand"), used in results files and the protocol.
+/// Every class, skin classes first.
+inline constexpr BlobClass kAllBlobClasses[] = {BlobClass::kFace, BlobClass::kLeftHand, BlobClass::kRightHand,
+                                                BlobClass::kObject};
+/// Whether a class is one of the three skin classes.
+constexpr bool IsSkinBlobClass(BlobClass c) { return static_cast<int>(c) < kNumBlobClasses; }
+/// Stable names ("face", "left_hand", "right_hand", "object"), used in results files and the
+/// protocol.
 const char* BlobClassName(BlobClass blob_class);
 std::optional<BlobClass> BlobClassFromName(const std::string& name);
 
-/// A tracked skin blob (paper 002, section II): a face or hand the estimator follows over time.
-/// The skin tracker reports blob centres (ellipse centres), so a blob is a point, not a box.
+/// A tracked blob (paper 002, section II): a face, hand or coloured object the estimator
+/// follows over time. The skin tracker reports blob centres (ellipse centres), so a blob is a
+/// point, not a box.
 struct TrackedBlob {
   int track_id = 0;      ///< the estimator's identity, stable while it tracks the blob
   int camera_index = 0;  ///< index into Observation::cameras of the image the centre is in
@@ -62,6 +73,10 @@ struct TrackedBlob {
   Eigen::Vector2d centre_px = Eigen::Vector2d::Zero();
   /// The class the estimator believes the blob is; a left hand is the person's own left.
   BlobClass blob_class = BlobClass::kFace;
+  /// For kObject blobs the index of the estimator's colour class the object belongs to
+  /// (paper 002's c1..cN, 0-based, in the estimator's own order); -1 for skin blobs. Not
+  /// scored (the truth knows bottles, not the estimator's classes); carried to the results.
+  int colour_class = -1;
 };
 
 /// Why an estimator gave no estimate for a frame, as Ceres's termination_type says why a solve

@@ -28,13 +28,13 @@ const char* BlobClassName(BlobClass blob_class) {
     case BlobClass::kFace: return "face";
     case BlobClass::kLeftHand: return "left_hand";
     case BlobClass::kRightHand: return "right_hand";
+    case BlobClass::kObject: return "object";
   }
   return "unknown";
 }
 
 std::optional<BlobClass> BlobClassFromName(const std::string& name) {
-  for (int c = 0; c < kNumBlobClasses; ++c) {
-    const auto blob_class = static_cast<BlobClass>(c);
+  for (const BlobClass blob_class : kAllBlobClasses) {
     if (name == BlobClassName(blob_class)) return blob_class;
   }
   return std::nullopt;

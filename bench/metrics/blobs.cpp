@@ -107,4 +107,43 @@ BlobTrackingSummary BlobTracking(
   return s;
 }
 
+ObjectTrackingSummary ObjectTracking(
+    const std::vector<std::optional<std::vector<EstimatedBlob>>>& estimated,
+    const std::vector<std::vector<TrueBlob>>& truth) {
+  POSEBENCH_METRICS_CHECK(estimated.size() == truth.size());
+  ObjectTrackingSummary s;
+  std::map<int, ObjectTrackingSummary::PerObject> per_object;  // ordered: ids ascending
+  SequenceBlobMatcher matcher;
+  for (std::size_t f = 0; f < truth.size(); ++f) {
+    const std::vector<TrueBlob>& tf = truth[f];
+    for (std::size_t i = 0; i < tf.size(); ++i) {
+      for (std::size_t j = i + 1; j < tf.size(); ++j) POSEBENCH_METRICS_CHECK(tf[i].id != tf[j].id);
+      ObjectTrackingSummary::PerObject& o = per_object[tf[i].object_id];
+      o.object_id = tf[i].object_id;
+      ++o.views;
+    }
+    s.true_views += static_cast<int>(tf.size());
+    if (!estimated[f]) continue;
+    const std::vector<EstimatedBlob>& ef = *estimated[f];
+    s.estimated_blobs += static_cast<int>(ef.size());
+    for (const BlobMatch& m : matcher.Next(tf, ef)) {
+      ++s.matched;
+      ++per_object[tf[m.truth_index].object_id].matched;
+    }
+  }
+  s.identity_switches = matcher.identity_switches();
+  s.detection_rate_percent = Percent(s.matched, s.true_views);
+  s.precision_percent = Percent(s.matched, s.estimated_blobs);
+  for (auto& [id, o] : per_object) {
+    o.detection_rate_percent = Percent(o.matched, o.views);
+    // Ties keep the lower id.
+    if (s.worst_object_id == 0 || o.detection_rate_percent < s.worst_detection_rate_percent) {
+      s.worst_detection_rate_percent = o.detection_rate_percent;
+      s.worst_object_id = id;
+    }
+    s.per_object.push_back(o);
+  }
+  return s;
+}
+
 }  // namespace posebench::bench::metrics

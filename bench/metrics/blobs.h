@@ -40,13 +40,17 @@ namespace posebench::bench::metrics {
 using common::BlobClass;
 using common::kNumBlobClasses;
 
-/// A ground-truth skin blob in the image: a person's face or hand, pixels.
+/// A ground-truth blob in the image: a person's face or hand, or (kObject) the visible pixels
+/// of an object, pixels.
 struct TrueBlob {
   int id = 0;  ///< stable over the sequence (e.g. person * 3 + class); unique within a frame
   BlobClass blob_class = BlobClass::kFace;
   Eigen::Vector2d box_min_px = Eigen::Vector2d::Zero();  ///< (x, y) of the box's corners
   Eigen::Vector2d box_max_px = Eigen::Vector2d::Zero();
   int camera = 0;  ///< index of the image it is in
+  /// kObject: the object's id (its views in several cameras share it; ObjectTracking's
+  /// per-object rates are over it). Unused for skin blobs.
+  int object_id = 0;
 };
 
 /// A blob an estimator reports: its track id, the class it believes, and its centre.
@@ -111,6 +115,39 @@ struct BlobTrackingSummary {
 /// comment). estimated[f] is nullopt when the estimator gave nothing in frame f (an empty list
 /// is a valid answer: no blobs). Sizes must match; true ids must be unique within a frame.
 BlobTrackingSummary BlobTracking(
+    const std::vector<std::optional<std::vector<EstimatedBlob>>>& estimated,
+    const std::vector<std::vector<TrueBlob>>& truth);
+
+/// Paper 002's object tracking (section II-B: coloured bottles tracked by colour classes, in
+/// Fig. 5 only qualitatively; the issue asks "bottles tracked in at least 95 % of the frames
+/// where they are visible"), matched as the skin blobs are (MatchBlobs through a
+/// SequenceBlobMatcher of its own: centre in the box of the object's visible pixels, kept
+/// correspondences first). truth[f] holds one kObject TrueBlob per object visible in a camera
+/// (ids unique within the frame, object_id the object's); estimated[f] the estimator's kObject
+/// blobs, nullopt for a frame without an estimate (its true views are missed). Colour classes
+/// are not compared: the truth knows bottles, not the estimator's classes; identity is the
+/// track id.
+struct ObjectTrackingSummary {
+  int true_views = 0;       ///< visible object views over all frames and cameras
+  int estimated_blobs = 0;  ///< estimated object blobs over all frames with an estimate
+  int matched = 0;
+  double detection_rate_percent = kNaN;  ///< 100 * matched / true_views
+  double precision_percent = kNaN;       ///< 100 * matched / estimated_blobs
+  /// Per object id: visible views, matched views and their rate (%), ids ascending.
+  struct PerObject {
+    int object_id = 0;
+    int views = 0;
+    int matched = 0;
+    double detection_rate_percent = kNaN;
+  };
+  std::vector<PerObject> per_object;
+  /// The least-tracked object's rate (the issue's 95 % is per bottle) and its id; NaN / 0
+  /// without any visible object.
+  double worst_detection_rate_percent = kNaN;
+  int worst_object_id = 0;
+  int identity_switches = 0;  ///< an object view matched to a track other than its last
+};
+ObjectTrackingSummary ObjectTracking(
     const std::vector<std::optional<std::vector<EstimatedBlob>>>& estimated,
     const std::vector<std::vector<TrueBlob>>& truth);
 

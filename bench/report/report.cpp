@@ -43,6 +43,8 @@ const std::vector<Headline>& Headlines() {
       {"image_joints.pck_percent", "image PCK (%)"},
       {"blobs.face_detection_rate_percent", "face blobs found (%)"},
       {"blobs.classification_accuracy_percent", "blob classes right (%)"},
+      {"objects.detection_rate_percent", "bottles found (%)"},
+      {"objects.worst_detection_rate_percent", "least-found bottle (%)"},
       {"tracking.mota_percent", "MOTA (%)"},
       {"tracking.identity_switches", "ID switches"},
   };

@@ -262,7 +262,7 @@ TEST(EstimateJsonTest, MalformedFilesNameFileLineAndKey) {
        "2: blobs[0].track_id: missing"},
       {nullptr,
        {R"({"frame":0,"blobs":[{"track_id":1,"centre_px":[3,4],"class":"foot"}]})"},
-       R"(2: blobs[0].class: expected one of face, left_hand, right_hand, got "foot")"},
+       R"(2: blobs[0].class: expected one of face, left_hand, right_hand, object, got "foot")"},
       {nullptr,
        {R"({"frame":0,"blobs":[{"track_id":1,"centre_px":[3],"class":"face"}]})"},
        "2: blobs[0].centre_px: expected an array of 2 numbers, got [3]"},
@@ -416,6 +416,59 @@ TEST(EstimateJsonTest, WriterRefusesWhatTheReaderWouldRefuse) {
   EXPECT_FALSE(WriteEstimatesFile((dir / "est.jsonl").string(), file, &error));
   EXPECT_NE(error.find("frame 1: torso_yaw_rad: not a finite number"), std::string::npos) << error;
   EXPECT_TRUE(fs::is_empty(dir));
+}
+
+}  // namespace
+}  // namespace posebench::bench
+
+namespace posebench::bench {
+namespace {
+
+TEST(EstimateJsonTest, ObjectBlobsCarryTheirColourClass) {
+  const testing::TempDir dir;
+  std::ofstream(dir / "est.jsonl")
+      << R"({"schema":"posebench.estimates/1","estimator":"m","outputs":["blobs"]})" << "\n"
+      << R"({"frame":0,"blobs":[{"track_id":7,"centre_px":[12.5,3],"class":"object","colour_class":2},)"
+      << R"({"track_id":8,"centre_px":[1,2],"class":"face"}]})" << "\n";
+  EstimatesFile read;
+  std::string error;
+  ASSERT_TRUE(ReadEstimatesFile((dir / "est.jsonl").string(), 1, &read, &error)) << error;
+  ASSERT_EQ(read.frames[0]->blobs.size(), 2u);
+  EXPECT_EQ(read.frames[0]->blobs[0].blob_class, common::BlobClass::kObject);
+  EXPECT_EQ(read.frames[0]->blobs[0].colour_class, 2);
+  EXPECT_EQ(read.frames[0]->blobs[1].colour_class, -1);
+  nlohmann::ordered_json line;
+  ASSERT_TRUE(EstimateToJson(0, *read.frames[0], read.outputs, &line, &error)) << error;
+  // A skin blob's line is as it always was; an object's adds its colour class.
+  EXPECT_EQ(line["blobs"].dump(),
+            R"([{"track_id":7,"camera":0,"centre_px":[12.5,3.0],"class":"object","colour_class":2},)"
+            R"({"track_id":8,"camera":0,"centre_px":[1.0,2.0],"class":"face"}])");
+
+  const std::pair<const char*, const char*> bad[] = {
+      {R"({"frame":0,"blobs":[{"track_id":1,"centre_px":[1,2],"class":"object"}]})", "blobs[0].colour_class: missing"},
+      {R"({"frame":0,"blobs":[{"track_id":1,"centre_px":[1,2],"class":"object","colour_class":-1}]})",
+       "blobs[0].colour_class: expected a colour class index >= 0"},
+      {R"({"frame":0,"blobs":[{"track_id":1,"centre_px":[1,2],"class":"face","colour_class":0}]})",
+       "blobs[0].colour_class: expected no colour_class (only object blobs have one)"},
+      {R"({"frame":0,"blobs":[{"track_id":1,"centre_px":[1,2],"class":"bottle"}]})",
+       "blobs[0].class: expected one of face, left_hand, right_hand, object"},
+  };
+  for (const auto& [text, message] : bad) {
+    std::ofstream(dir / "bad.jsonl") << R"({"schema":"posebench.estimates/1","estimator":"m","outputs":["blobs"]})"
+                                     << "\n" << text << "\n";
+    EstimatesFile f;
+    EXPECT_FALSE(ReadEstimatesFile((dir / "bad.jsonl").string(), 1, &f, &error)) << text;
+    EXPECT_NE(error.find(message), std::string::npos) << error;
+  }
+  // The writer refuses an object without a colour class and a skin blob with one.
+  common::Estimate e;
+  e.valid = true;
+  e.blobs.push_back({1, 0, Eigen::Vector2d(1, 2), common::BlobClass::kObject});
+  EXPECT_FALSE(EstimateToJson(0, e, static_cast<common::Outputs>(Output::kBlobs), &line, &error));
+  EXPECT_NE(error.find("needs its colour_class"), std::string::npos) << error;
+  e.blobs[0] = {1, 0, Eigen::Vector2d(1, 2), common::BlobClass::kLeftHand, 3};
+  EXPECT_FALSE(EstimateToJson(0, e, static_cast<common::Outputs>(Output::kBlobs), &line, &error));
+  EXPECT_NE(error.find("only object blobs have one"), std::string::npos) << error;
 }
 
 }  // namespace

@@ -467,3 +467,107 @@ TEST(ScoringTest, AnEstimateNamingACameraThatDoesNotExistIsRefused) {
 
 }  // namespace
 }  // namespace posebench::bench
+
+namespace posebench::bench {
+namespace {
+
+// One bottle (object id `id`), one camera: `pixels` visible in `box`.
+sim::ObjectTruth Bottle(int id, bool in_empty_scene, const cv::Rect& box, int pixels) {
+  sim::ObjectTruth o;
+  o.object_id = id;
+  o.prop_index = id;
+  o.in_empty_scene = in_empty_scene;
+  sim::ObjectView v;
+  v.box = box;
+  v.visible_pixels = pixels;
+  o.views.push_back(v);
+  return o;
+}
+
+common::TrackedBlob ObjectBlob(int track, double x, double y, int colour_class = 0) {
+  common::TrackedBlob b;
+  b.track_id = track;
+  b.centre_px = Eigen::Vector2d(x, y);
+  b.blob_class = common::BlobClass::kObject;
+  b.colour_class = colour_class;
+  return b;
+}
+
+bool HasFigure(const std::vector<Figure>& figures, const std::string& name) {
+  for (const Figure& f : figures) {
+    if (f.name == name) return true;
+  }
+  return false;
+}
+
+TEST(ScoringObjectsTest, ObjectFiguresLeaveTheSkinFiguresAlone) {
+  const std::vector<sim::PersonTruth> person = {BlobPerson(1, {kPerson1})};
+  const cv::Rect box(200, 100, 20, 60);
+  std::vector<Figure> with_objects, without;
+  for (const bool objects : {true, false}) {
+    SequenceScorer s(static_cast<common::Outputs>(Output::kBlobs));
+    for (int f = 0; f < 4; ++f) {
+      // Frames 0-2 the bottle shows 1000 pixels, frame 3 only 30 (a sliver: not to be found).
+      const std::vector<sim::ObjectTruth> bottles = {Bottle(1, false, box, f < 3 ? 1000 : 30),
+                                                     Bottle(2, true, cv::Rect(400, 100, 20, 60), 1000)};
+      common::Estimate e = Blobs({{1, 0, {110, 60}, BlobClass::kFace}});
+      // The bottle found in frames 0 and 2 (track 3, then 4: a switch); in frame 1 its blob is
+      // off the box; every frame a blob on bottle 2, which is in the empty scene: not scored,
+      // a false positive.
+      if (objects) {
+        if (f != 1) e.blobs.push_back(ObjectBlob(f == 0 ? 3 : 4, 210, 130));
+        if (f == 1) e.blobs.push_back(ObjectBlob(3, 260, 130));
+        e.blobs.push_back(ObjectBlob(5, 410, 130, 1));
+      }
+      std::string error;
+      ASSERT_TRUE(s.Add(f, e, person, objects ? bottles : std::vector<sim::ObjectTruth>{}, 1, &error)) << error;
+    }
+    (objects ? with_objects : without) = s.Summary();
+    if (objects) {
+      const auto frames = s.FramesJson();
+      EXPECT_EQ(frames[0]["objects_true"], 1);
+      EXPECT_EQ(frames[0]["objects_matched"], 1);
+      EXPECT_EQ(frames[3]["objects_true"], 0);
+    } else {
+      EXPECT_FALSE(s.FramesJson()[0].contains("objects_true"));
+    }
+  }
+  // The skin figures are the same figures with the same values either way.
+  for (const Figure& f : without) {
+    ASSERT_TRUE(HasFigure(with_objects, f.name)) << f.name;
+    const double v = FigureValue(with_objects, f.name);
+    EXPECT_TRUE(v == f.value || (std::isnan(v) && std::isnan(f.value))) << f.name;
+  }
+  EXPECT_FALSE(HasFigure(without, "objects.detection_rate_percent"));
+  EXPECT_DOUBLE_EQ(FigureValue(with_objects, "objects.detection_rate_percent"), 200.0 / 3.0);  // 2 of 3
+  EXPECT_DOUBLE_EQ(FigureValue(with_objects, "objects.worst_detection_rate_percent"), 200.0 / 3.0);
+  EXPECT_DOUBLE_EQ(FigureValue(with_objects, "objects.precision_percent"), 25.0);  // 2 of 8
+  EXPECT_DOUBLE_EQ(FigureValue(with_objects, "objects.identity_switches"), 1.0);
+  EXPECT_EQ(FiguresToJson(with_objects)["objects.worst_detection_rate_percent"]["better"], "higher");
+}
+
+TEST(ScoringObjectsTest, NoObjectFiguresWhereEveryBottleIsInTheEmptyScene) {
+  SequenceScorer s(static_cast<common::Outputs>(Output::kBlobs));
+  const std::vector<sim::ObjectTruth> bottles = {Bottle(1, true, cv::Rect(200, 100, 20, 60), 1000)};
+  std::string error;
+  ASSERT_TRUE(s.Add(0, Blobs({ObjectBlob(1, 210, 130)}), {BlobPerson(1, {kPerson1})}, bottles, 1, &error)) << error;
+  EXPECT_FALSE(HasFigure(s.Summary(), "objects.detection_rate_percent"));
+  EXPECT_FALSE(s.FramesJson()[0].contains("objects_true"));
+  // An estimator without blobs gets none either.
+  SequenceScorer yaw(static_cast<common::Outputs>(Output::kTorsoYaw));
+  const std::vector<sim::ObjectTruth> put_out = {Bottle(1, false, cv::Rect(200, 100, 20, 60), 1000)};
+  ASSERT_TRUE(yaw.Add(0, Yaw(0), Truth(0, 0, 0), put_out, 1, &error)) << error;
+  EXPECT_FALSE(HasFigure(yaw.Summary(), "objects.detection_rate_percent"));
+}
+
+TEST(ScoringObjectsTest, MinObjectPixelsIsChecked) {
+  ScoringOptions o;
+  std::string error;
+  EXPECT_TRUE(o.IsValid(&error));
+  o.min_object_pixels = 0;
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_NE(error.find("min_object_pixels"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace posebench::bench

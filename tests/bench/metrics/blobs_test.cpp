@@ -144,3 +144,66 @@ TEST(MetricsBlobsDeathTest, BadInputsAbort) {
 
 }  // namespace
 }  // namespace posebench::bench::metrics
+
+namespace posebench::bench::metrics {
+namespace {
+
+// One object's visible view in camera `camera`: box (x0, y0)-(x1, y1).
+TrueBlob ObjectView(int object_id, int camera, double x0, double y0, double x1, double y1) {
+  TrueBlob t;
+  t.id = camera * 256 + object_id;
+  t.blob_class = BlobClass::kObject;
+  t.box_min_px = Eigen::Vector2d(x0, y0);
+  t.box_max_px = Eigen::Vector2d(x1, y1);
+  t.camera = camera;
+  t.object_id = object_id;
+  return t;
+}
+EstimatedBlob ObjectAt(int track, int camera, double x, double y) {
+  return {track, BlobClass::kObject, Eigen::Vector2d(x, y), camera};
+}
+
+TEST(MetricsObjects, RatesPerViewAndPerObjectPrecisionAndSwitches) {
+  // Bottle 1 in cameras 0 and 1, bottle 2 in camera 0 only, over four frames.
+  const TrueBlob b1c0 = ObjectView(1, 0, 0, 0, 10, 30), b1c1 = ObjectView(1, 1, 50, 0, 60, 30);
+  const TrueBlob b2c0 = ObjectView(2, 0, 100, 0, 110, 30);
+  std::vector<std::vector<TrueBlob>> truth = {{b1c0, b1c1, b2c0}, {b1c0, b1c1, b2c0}, {b1c0, b2c0}, {b1c0, b2c0}};
+  std::vector<std::optional<std::vector<EstimatedBlob>>> est(4);
+  // Frame 0: bottle 1 found in both cameras (camera 1's centre in camera 1's box; the same
+  // point in camera 0 would be no match), bottle 2 found; one blob far off.
+  est[0] = std::vector<EstimatedBlob>{ObjectAt(5, 0, 5, 15), ObjectAt(6, 1, 55, 15), ObjectAt(7, 0, 105, 15),
+                                      ObjectAt(8, 0, 300, 300)};
+  // Frame 1: no estimate: three views missed.
+  // Frame 2: bottle 1 found by another track (a switch); bottle 2 missed (its blob in camera 1).
+  est[2] = std::vector<EstimatedBlob>{ObjectAt(9, 0, 5, 15), ObjectAt(7, 1, 105, 15)};
+  // Frame 3: both found, bottle 1 by track 9 again (no new switch).
+  est[3] = std::vector<EstimatedBlob>{ObjectAt(9, 0, 5, 15), ObjectAt(7, 0, 105, 15)};
+  const ObjectTrackingSummary s = ObjectTracking(est, truth);
+  EXPECT_EQ(s.true_views, 10);
+  EXPECT_EQ(s.matched, 6);
+  EXPECT_EQ(s.estimated_blobs, 8);
+  EXPECT_DOUBLE_EQ(s.detection_rate_percent, 60.0);
+  EXPECT_DOUBLE_EQ(s.precision_percent, 75.0);
+  ASSERT_EQ(s.per_object.size(), 2u);
+  EXPECT_EQ(s.per_object[0].object_id, 1);
+  EXPECT_EQ(s.per_object[0].views, 6);
+  EXPECT_EQ(s.per_object[0].matched, 4);
+  EXPECT_EQ(s.per_object[1].views, 4);
+  EXPECT_EQ(s.per_object[1].matched, 2);
+  // The 95 % is per bottle: the least-tracked one is bottle 2, at 50 %.
+  EXPECT_DOUBLE_EQ(s.worst_detection_rate_percent, 50.0);
+  EXPECT_EQ(s.worst_object_id, 2);
+  EXPECT_EQ(s.identity_switches, 1);
+}
+
+TEST(MetricsObjects, NothingVisibleGivesNaN) {
+  const ObjectTrackingSummary s = ObjectTracking({std::nullopt, std::vector<EstimatedBlob>{}}, {{}, {}});
+  EXPECT_EQ(s.true_views, 0);
+  EXPECT_TRUE(std::isnan(s.detection_rate_percent));
+  EXPECT_TRUE(std::isnan(s.worst_detection_rate_percent));
+  EXPECT_TRUE(std::isnan(s.precision_percent));
+  EXPECT_EQ(s.worst_object_id, 0);
+}
+
+}  // namespace
+}  // namespace posebench::bench::metrics
