@@ -5,7 +5,9 @@ description: >-
   stands beside and behind him; both order by raising a hand, pointing and waving (his arm
   passes in front of her), touch their faces and drink (hands in front of faces); the light
   dims to half over 8 s at 20 s and comes back over 6 s at 42 s (paper 002 adapts its
-  skin-colour model to such changes); he leaves at 49 s.
+  skin-colour model to such changes); he grabs a bottle from the bar, lifts it to his mouth and
+  puts it back at 37 s, and leaves at 55 s. The bottles were put out after the empty bar was
+  recorded (in_empty_scene: false).
 fps: 15
 frames: 900              # 60 s
 seed: 202
@@ -29,12 +31,13 @@ people:
       - {clip: stand, duration_s: 3}
       - {clip: wave, side: left}
       - {clip: stand, duration_s: 2}
+      - {clip: lift_bottle, side: right, prop: 1, hold_s: 1}  # the green bottle, to his mouth and back
       - {clip: hand_to_face, side: right}
       - {clip: stand, duration_s: 3}
       - {clip: raise_hand, side: right}
       - {clip: stand, duration_s: 2}
       - {clip: leave_view, side: right}                      # out to -X (the image's left)
-      - {clip: stand, duration_s: 15}
+      - {clip: stand, duration_s: 8}
   # Skin type I. Waits out of view, walks in 2.8 m from the camera, behind the first customer,
   # and comes forward to the bar's right half, 2.25 m from the camera (0.35 m behind him).
   - preset: female_p05
@@ -61,12 +64,13 @@ people:
 props:
   # The bar counter between the customers (z < 1.35) and the robot (z > 1.85).
   - {kind: table, position_m: [0, 0, 1.6], params: {height_m: 1.05, size_x_m: 3.0, size_z_m: 0.5, top_thickness_m: 0.05, leg_width_m: 0.08}, color_rgb: [0.30, 0.18, 0.10]}
-  # Bottles on the customers' side of the counter (static: grabbing is not simulated), where
-  # they fall between the customers in the image.
-  - {kind: bottle, position_m: [-0.38, 1.05, 1.5], params: {height_m: 0.30}, color_rgb: [0.10, 0.50, 0.20]}
-  - {kind: bottle, position_m: [0.02, 1.05, 1.5], params: {height_m: 0.25}, color_rgb: [0.45, 0.25, 0.08]}
-  - {kind: bottle, position_m: [0.38, 1.05, 1.5], params: {height_m: 0.32}, color_rgb: [0.15, 0.30, 0.75]}
-  - {kind: bottle, position_m: [0.5, 1.05, 1.55], params: {height_m: 0.28, label: 0}, color_rgb: [0.70, 0.10, 0.12]}
+  # Bottles at the customers' edge of the counter (its front is at z = 1.35), put out after the
+  # empty bar was recorded, where they fall between the customers in the image; he reaches
+  # props[1] with his right hand.
+  - {kind: bottle, position_m: [-0.45, 1.05, 1.40], params: {height_m: 0.30}, color_rgb: [0.10, 0.50, 0.20], in_empty_scene: false}
+  - {kind: bottle, position_m: [0.02, 1.05, 1.42], params: {height_m: 0.25}, color_rgb: [0.45, 0.25, 0.08], in_empty_scene: false}
+  - {kind: bottle, position_m: [0.38, 1.05, 1.42], params: {height_m: 0.32}, color_rgb: [0.15, 0.30, 0.75], in_empty_scene: false}
+  - {kind: bottle, position_m: [0.5, 1.05, 1.46], params: {height_m: 0.28, label: 0}, color_rgb: [0.70, 0.10, 0.12], in_empty_scene: false}
 cameras:
   # The robot bartender's head camera: 0.65 m behind the bar at 1.5 m, looking level over the
   # counter at the customers (1.2 - 2.5 m away); the bar's front edge is the bottom of the image.

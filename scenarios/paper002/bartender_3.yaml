@@ -4,7 +4,9 @@ description: >-
   bar, one beside and behind him, and a tall third further back between their images (blobs
   overlap) seeking attention over their heads; the right customer leaves at 28 s and the tall
   one steps forward to the bar; the light drops at once to under half at 30 s and comes back at
-  once at 48 s.
+  once at 48 s. The left customer grabs a bottle from the bar at 28 s, lifts it to his mouth
+  (into the sudden dark) and puts it back; the bottles were put out after the empty bar was
+  recorded (in_empty_scene: false).
 fps: 15
 frames: 900              # 60 s
 seed: 203
@@ -27,6 +29,7 @@ people:
       - {clip: stand, duration_s: 2}
       - {clip: hand_to_face, side: left, hold_s: 2}          # drinks
       - {clip: stand, duration_s: 3}
+      - {clip: lift_bottle, side: right, prop: 1}            # the green bottle, to his mouth and back
       - {clip: raise_hand, side: right}                      # (in the sudden dark)
       - {clip: stand, duration_s: 3}
       - {clip: hand_to_face, side: right}
@@ -34,7 +37,7 @@ people:
       - {clip: raise_hand, side: left}
       - {clip: stand, duration_s: 3}
       - {clip: hand_to_face, side: right}
-      - {clip: stand, duration_s: 20}
+      - {clip: stand, duration_s: 13}
   # Skin type III, at the bar's right half 2.2 m from the camera; leaves to +X (the image's
   # right) at 28 s.
   - preset: female_p95
@@ -75,12 +78,13 @@ people:
 props:
   # The bar counter between the customers (z < 1.35) and the robot (z > 1.85).
   - {kind: table, position_m: [0, 0, 1.6], params: {height_m: 1.05, size_x_m: 3.0, size_z_m: 0.5, top_thickness_m: 0.05, leg_width_m: 0.08}, color_rgb: [0.30, 0.18, 0.10]}
-  # Bottles on the customers' side of the counter (static: grabbing is not simulated), where
-  # they fall between the customers in the image.
-  - {kind: bottle, position_m: [-0.48, 1.05, 1.5], params: {height_m: 0.30}, color_rgb: [0.10, 0.50, 0.20]}
-  - {kind: bottle, position_m: [-0.09, 1.05, 1.5], params: {height_m: 0.25}, color_rgb: [0.45, 0.25, 0.08]}
-  - {kind: bottle, position_m: [0.43, 1.05, 1.5], params: {height_m: 0.32}, color_rgb: [0.15, 0.30, 0.75]}
-  - {kind: bottle, position_m: [0.52, 1.05, 1.55], params: {height_m: 0.28, label: 0}, color_rgb: [0.70, 0.10, 0.12]}
+  # Bottles at the customers' edge of the counter (its front is at z = 1.35), put out after the
+  # empty bar was recorded, where they fall between the customers in the image; the left
+  # customer reaches props[1] with his right hand.
+  - {kind: bottle, position_m: [-0.6, 1.05, 1.40], params: {height_m: 0.30}, color_rgb: [0.10, 0.50, 0.20], in_empty_scene: false}
+  - {kind: bottle, position_m: [-0.09, 1.05, 1.42], params: {height_m: 0.25}, color_rgb: [0.45, 0.25, 0.08], in_empty_scene: false}
+  - {kind: bottle, position_m: [0.43, 1.05, 1.42], params: {height_m: 0.32}, color_rgb: [0.15, 0.30, 0.75], in_empty_scene: false}
+  - {kind: bottle, position_m: [0.52, 1.05, 1.46], params: {height_m: 0.28, label: 0}, color_rgb: [0.70, 0.10, 0.12], in_empty_scene: false}
 cameras:
   # The robot bartender's head camera: 0.65 m behind the bar at 1.5 m, looking level over the
   # counter at the customers (1.2 - 2.5 m away); the bar's front edge is the bottom of the image.

@@ -5,7 +5,9 @@ description: >-
   left at 18 s behind the others (overlapping them in the image) and waits behind the left
   customer; he leaves at 39 s and she steps forward to the bar. All order by raising a hand,
   waving and pointing (arms across the others' images) and touch their faces or drink (hands
-  in front of faces, merged blobs).
+  in front of faces, merged blobs). The right customer grabs a bottle from the bar at 43 s,
+  lifts it to his mouth and puts it back; the bottles were put out after the empty bar was
+  recorded (in_empty_scene: false).
 fps: 15
 frames: 900              # 60 s
 seed: 204
@@ -68,10 +70,11 @@ people:
       - {clip: stand, duration_s: 3}
       - {clip: point_sideways, side: right, angle_deg: 60}
       - {clip: stand, duration_s: 3}
+      - {clip: lift_bottle, side: left, prop: 3, hold_s: 1.5}  # the blue bottle, to his mouth and back
       - {clip: hand_to_face, side: right}
       - {clip: stand, duration_s: 3}
       - {clip: raise_hand, side: left}
-      - {clip: stand, duration_s: 20}
+      - {clip: stand, duration_s: 13}
   # Skin type I. Waits out of view, walks in from -X 3 m from the camera, behind the others,
   # to wait 2.4 m away right behind the left customer; steps up when he has gone.
   - preset: female_p05
@@ -96,12 +99,13 @@ people:
 props:
   # The bar counter between the customers (z < 1.35) and the robot (z > 1.85).
   - {kind: table, position_m: [0, 0, 1.6], params: {height_m: 1.05, size_x_m: 3.0, size_z_m: 0.5, top_thickness_m: 0.05, leg_width_m: 0.08}, color_rgb: [0.30, 0.18, 0.10]}
-  # Bottles on the customers' side of the counter (static: grabbing is not simulated), where
-  # they fall between the customers in the image.
-  - {kind: bottle, position_m: [-0.16, 1.05, 1.5], params: {height_m: 0.30}, color_rgb: [0.10, 0.50, 0.20]}
-  - {kind: bottle, position_m: [0.17, 1.05, 1.5], params: {height_m: 0.25}, color_rgb: [0.45, 0.25, 0.08]}
-  - {kind: bottle, position_m: [0.5, 1.05, 1.5], params: {height_m: 0.32}, color_rgb: [0.15, 0.30, 0.75]}
-  - {kind: bottle, position_m: [-0.52, 1.05, 1.55], params: {height_m: 0.28, label: 0}, color_rgb: [0.70, 0.10, 0.12]}
+  # Bottles at the customers' edge of the counter (its front is at z = 1.35), put out after the
+  # empty bar was recorded, where they fall between the customers in the image; the right
+  # customer reaches props[3] with his left hand.
+  - {kind: bottle, position_m: [-0.16, 1.05, 1.42], params: {height_m: 0.30}, color_rgb: [0.10, 0.50, 0.20], in_empty_scene: false}
+  - {kind: bottle, position_m: [0.17, 1.05, 1.42], params: {height_m: 0.25}, color_rgb: [0.45, 0.25, 0.08], in_empty_scene: false}
+  - {kind: bottle, position_m: [0.8, 1.05, 1.40], params: {height_m: 0.32}, color_rgb: [0.15, 0.30, 0.75], in_empty_scene: false}
+  - {kind: bottle, position_m: [-0.52, 1.05, 1.46], params: {height_m: 0.28, label: 0}, color_rgb: [0.70, 0.10, 0.12], in_empty_scene: false}
 cameras:
   # The robot bartender's head camera: 0.65 m behind the bar at 1.5 m, looking level over the
   # counter at the customers (1.2 - 2.5 m away); the bar's front edge is the bottom of the image.
