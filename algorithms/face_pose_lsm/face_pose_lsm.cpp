@@ -36,6 +36,7 @@ common::Estimate FacePoseLsmEstimator::Process(const common::Observation& observ
     const skin_tracker::SkinFrame& frame = state.skin.Process(observation.time_s, camera.bgr);
     found.clear();
     for (const skin_tracker::ClassifiedBlob& b : frame.blobs) {
+      if (b.blob_class == common::BlobClass::kObject) continue;  // bottles have no face
       ++skin_blobs;
       found.push_back({b.track_id, b.mean_px, b.shape_cov_px2, b.blob_class == common::BlobClass::kFace});
     }

@@ -148,11 +148,12 @@ void Resample(int hypotheses, BlobTrack* t) {
 
 }  // namespace
 
-BlobTracker::BlobTracker(const BlobTrackerOptions& options) : options_(options) {}
+BlobTracker::BlobTracker(const BlobTrackerOptions& options, int first_id)
+    : options_(options), first_id_(first_id), next_id_(first_id) {}
 
 void BlobTracker::Reset() {
   tracks_.clear();
-  next_id_ = 1;
+  next_id_ = first_id_;
   last_time_s_ = 0.0;
   started_ = false;
 }

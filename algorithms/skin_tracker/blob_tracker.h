@@ -143,7 +143,8 @@ struct BlobTrack {
 /// Not thread-safe. One per camera.
 class BlobTracker {
  public:
-  explicit BlobTracker(const BlobTrackerOptions& options = {});
+  /// Track ids count from first_id (> 0): several trackers of one image keep their ids apart.
+  explicit BlobTracker(const BlobTrackerOptions& options = {}, int first_id = 1);
   void Reset();
   /// One frame's blobs at time_s (seconds, increasing).
   void Track(double time_s, const SkinBlobs& blobs);
@@ -162,6 +163,7 @@ class BlobTracker {
 
   BlobTrackerOptions options_;
   std::vector<BlobTrack> tracks_;
+  int first_id_ = 1;
   int next_id_ = 1;
   double last_time_s_ = 0.0;
   bool started_ = false;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
+#include <opencv2/imgproc.hpp>
 
 namespace posebench::skin_tracker {
 namespace {
@@ -21,7 +22,9 @@ bool Options::IsValid(std::string* error) const {
   };
   if (!nested(background.IsValid(error), "background.") || !nested(colour.IsValid(error), "colour.") ||
       !nested(detection.IsValid(error), "detection.") || !nested(tracking.IsValid(error), "tracking.") ||
-      !nested(classifier.IsValid(error), "classifier.")) {
+      !nested(classifier.IsValid(error), "classifier.") || !nested(objects.IsValid(error), "objects.") ||
+      !nested(object_detection.IsValid(error), "object_detection.") ||
+      !nested(object_tracking.IsValid(error), "object_tracking.")) {
     return false;
   }
   if (!(confident_face_belief > 0.0 && confident_face_belief <= 1.0)) {
@@ -44,12 +47,16 @@ std::vector<common::OptionField> Options::Fields() {
       {"confident_face_belief", "probability", "face belief at which a face teaches the skin model", &confident_face_belief},
       {"min_frames_reported", "frames", "frames a track is seen before it is reported", &min_frames_reported},
       {"forearm_elongation", "axis ratio", "hand blobs longer than this report their far end", &forearm_elongation},
+      {"track_objects", "", "track the bar's colour-class objects (bottles) beside the skin", &track_objects},
   };
   common::AppendOptionFields("background.", background.Fields(), &fields);
   common::AppendOptionFields("colour.", colour.Fields(), &fields);
   common::AppendOptionFields("detection.", detection.Fields(), &fields);
   common::AppendOptionFields("tracking.", tracking.Fields(), &fields);
   common::AppendOptionFields("classifier.", classifier.Fields(), &fields);
+  common::AppendOptionFields("objects.", objects.Fields(), &fields);
+  common::AppendOptionFields("object_detection.", object_detection.Fields(), &fields);
+  common::AppendOptionFields("object_tracking.", object_tracking.Fields(), &fields);
   return fields;
 }
 
@@ -81,13 +88,21 @@ SkinTracker::SkinTracker(const Options& options)
       background_(options.background),
       colour_(options.colour),
       tracker_(options.tracking),
-      classifier_(options.classifier) {}
+      classifier_(options.classifier),
+      object_colours_(options.objects) {
+  if (options_.track_objects) {
+    for (int k = 0; k < object_colours_.NumObjectClasses(); ++k) {
+      object_trackers_.emplace_back(options_.object_tracking, (k + 1) * kObjectTrackIdStride);
+    }
+  }
+}
 
 void SkinTracker::Reset(const std::vector<cv::Mat>& empty_frames) {
   background_.Learn(empty_frames);
   colour_.Reset();
   tracker_.Reset();
   classifier_.Reset();
+  for (BlobTracker& t : object_trackers_) t.Reset();
 }
 
 const SkinFrame& SkinTracker::Process(double time_s, const cv::Mat& bgr) {
@@ -120,6 +135,16 @@ const SkinFrame& SkinTracker::Process(double time_s, const cv::Mat& bgr) {
       p[x] = lut[static_cast<std::size_t>(b)];
       if (p[x] >= low) ++frame_.skin_px;
     }
+  }
+  if (!object_trackers_.empty()) {
+    // Eq. (1)-(2) with skin competing, and skin first: a pixel that may be skin (P(skin) at
+    // least the detection's low threshold) stays skin, so that no object class eats into a
+    // face (dark skin and amber glass share colours, and a face with holes loses its head
+    // pose); of the rest, objects take what is more probably theirs than other foreground,
+    // and leave the skin image.
+    cv::threshold(probability_, skin_first_, low - 1, 255, cv::THRESH_BINARY);
+    object_colours_.ClassPosteriors(bgr, foreground_, &object_posteriors_, skin_first_);
+    ClearObjectPixels(object_posteriors_.labels, &probability_);
   }
   DetectBlobs(probability_, options_.detection, &blobs_);
   tracker_.Track(time_s, blobs_);
@@ -195,6 +220,25 @@ const SkinFrame& SkinTracker::Process(double time_s, const cv::Mat& bgr) {
     }
     frame_.blobs.push_back(b);
   }
+  for (std::size_t k = 0; k < object_trackers_.size(); ++k) {
+    object_posteriors_.posterior[k].convertTo(object_probability_, CV_8U, 255.0);
+    DetectBlobs(object_probability_, options_.object_detection, &object_blobs_);
+    BlobTracker& objects = object_trackers_[k];
+    objects.Track(time_s, object_blobs_);
+    objects.MergeTogether(time_s);  // a bottle broken by a hand around it is one bottle
+    for (const BlobTrack& t : objects.tracks()) {
+      if (!t.Seen() || t.frames_seen < options_.min_frames_reported) continue;
+      ClassifiedBlob& b = frame_.blobs.emplace_back();
+      b.track_id = t.id;
+      b.blob_class = common::BlobClass::kObject;
+      b.colour_class = static_cast<int>(k);
+      b.mean_px = t.mean_px;
+      b.shape_cov_px2 = t.shape_cov_px2;
+      b.merged = t.shares_blob;
+      b.area_px = static_cast<int>(t.pixels.size());
+      b.centre_px = t.Centre();
+    }
+  }
   return frame_;
 }
 
@@ -244,6 +288,7 @@ common::Estimate SkinTrackerEstimator::Process(const common::Observation& observ
       out.camera_index = camera_index;
       out.centre_px = b.centre_px;
       out.blob_class = b.blob_class;
+      out.colour_class = b.colour_class;
       if (b.blob_class == common::BlobClass::kFace) {
         estimate.AddPerson(camera_index, b.track_id).head_px = b.centre_px;
       }

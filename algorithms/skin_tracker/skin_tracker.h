@@ -2,7 +2,9 @@
 // from a background model (background_model.h), Bayesian skin probability with online
 // adaptation (skin_colour.h), hysteresis and connected components into blobs, Kalman tracks
 // with propagated pixel hypotheses (blob_tracker.h) and the incremental face / left hand /
-// right hand classifier (blob_classifier.h).
+// right hand classifier (blob_classifier.h); and the objects of the bar's colour classes
+// (colour_classes.h, section II-B), each class tracked "in the same manner as with skin colour
+// classes": hysteresis, components and Kalman tracks of its own, reported as kObject blobs.
 //
 // Two ways in: SkinTracker is the library, one camera's colour stream at a time, for another
 // estimator to call (paper 000's torso_rgbd takes its faces from it); SkinTrackerEstimator is
@@ -20,6 +22,7 @@
 #include "algorithms/skin_tracker/background_model.h"
 #include "algorithms/skin_tracker/blob_classifier.h"
 #include "algorithms/skin_tracker/blob_tracker.h"
+#include "algorithms/skin_tracker/colour_classes.h"
 #include "algorithms/skin_tracker/skin_colour.h"
 
 namespace posebench::skin_tracker {
@@ -31,6 +34,13 @@ struct Options {
   BlobDetectionOptions detection;
   BlobTrackerOptions tracking;
   BlobClassifierOptions classifier;
+  /// Track the objects of the bar's colour classes (colour_classes.h) beside the skin blobs.
+  bool track_objects = true;
+  ColourClassOptions objects;
+  /// Hysteresis on an object class's posterior P(c_k | x) and the smallest object blob: the
+  /// skin's thresholds, as the paper tracks object classes "in the same manner".
+  BlobDetectionOptions object_detection;
+  BlobTrackerOptions object_tracking;
   /// A face track's pixels teach the online skin model (eq. 3's P_h) once its face belief is
   /// at least this ("tracks classified as facial tracks with high confidence").
   double confident_face_belief = 0.9;
@@ -45,6 +55,8 @@ struct Options {
 
 /// One reported blob of a frame.
 struct ClassifiedBlob {
+  /// Unique within the tracker over the sequence: skin tracks count from 1, class k's object
+  /// tracks from (k + 1) * kObjectTrackIdStride.
   int track_id = 0;
   common::BlobClass blob_class = common::BlobClass::kFace;
   Belief belief{};
@@ -54,15 +66,23 @@ struct ClassifiedBlob {
   /// The ellipse of the track's pixels this frame: mean and covariance, pixels.
   Eigen::Vector2d mean_px = Eigen::Vector2d::Zero();
   Eigen::Matrix2d shape_cov_px2 = Eigen::Matrix2d::Identity();
-  /// Hands: the track id of the face it belongs to, or 0 for none. Faces: 0.
+  /// Hands: the track id of the face it belongs to, or 0 for none. Faces and objects: 0.
   int face_track_id = 0;
+  /// Objects (blob_class kObject): the colour class (ColourClassModel's index); else -1.
+  int colour_class = -1;
   bool merged = false;  ///< shares its connected component with another track this frame
   int area_px = 0;
 };
 
+/// Where class k's object track ids start: (k + 1) * kObjectTrackIdStride, above any skin
+/// track id a sequence reaches (a new track a frame for 30 hours at 30 frames/s).
+inline constexpr int kObjectTrackIdStride = 1 << 22;
+
 /// What the tracker found in a frame.
 struct SkinFrame {
-  std::vector<ClassifiedBlob> blobs;  ///< reported tracks, in the order they were started
+  /// Reported tracks: the skin tracks in the order they were started, then each object
+  /// class's.
+  std::vector<ClassifiedBlob> blobs;
   int foreground_px = 0;
   int skin_px = 0;  ///< foreground pixels of P(skin) >= the detection's low threshold
 };
@@ -91,6 +111,12 @@ class SkinTracker {
   SkinColourModel colour_;
   BlobTracker tracker_;
   BlobClassifier classifier_;
+  ColourClassModel object_colours_;
+  std::vector<BlobTracker> object_trackers_;  ///< one per object class (track_objects)
+  ClassPosteriorImages object_posteriors_;
+  cv::Mat object_probability_;  ///< one class's posterior as 8-bit, for DetectBlobs
+  cv::Mat skin_first_;          ///< 255 where P(skin) reaches the low threshold: skin's pixels
+  SkinBlobs object_blobs_;
   SkinBlobs blobs_;
   SkinFrame frame_;
   cv::Mat foreground_, probability_, bins_;

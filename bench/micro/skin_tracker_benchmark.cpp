@@ -56,13 +56,16 @@ const Frames& Render() {
   return *set;
 }
 
+// Arg 1: with the bar's object colour classes (the default); 0: skin only, for the ratio.
 void BM_SkinTrackerFourPeople(benchmark::State& state) {
   const Frames& set = Render();
   if (!set.error.empty()) {
     state.SkipWithError(set.error.c_str());
     return;
   }
-  skin_tracker::SkinTracker tracker{skin_tracker::Options{}};
+  skin_tracker::Options options;
+  options.track_objects = state.range(0) != 0;
+  skin_tracker::SkinTracker tracker{options};
   tracker.Reset(set.empty);
   std::size_t i = 0, blobs = 0;
   for (auto _ : state) {
@@ -78,9 +81,10 @@ void BM_SkinTrackerFourPeople(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
   state.counters["blobs_per_frame"] = benchmark::Counter(static_cast<double>(blobs) / static_cast<double>(state.iterations()));
-  state.SetLabel("4 people, 640x480, one core");
+  state.SetLabel(options.track_objects ? "4 people, 640x480, objects tracked, one core"
+                                       : "4 people, 640x480, skin only, one core");
 }
-BENCHMARK(BM_SkinTrackerFourPeople)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SkinTrackerFourPeople)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace posebench::bench

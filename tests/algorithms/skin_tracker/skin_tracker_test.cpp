@@ -7,9 +7,10 @@ namespace posebench::skin_tracker {
 namespace {
 
 constexpr int kWidth = 320, kHeight = 240;
-// A lit cheek of skin type III as the renderer shows it (sRGB BGR), and a blue shirt.
+// A lit cheek of skin type III as the renderer shows it (sRGB BGR), and a grey shirt (a blue
+// one would be the bar's blue glass to the object colour classes).
 const cv::Scalar kSkin(82, 103, 129);
-const cv::Scalar kShirt(140, 60, 38);
+const cv::Scalar kShirt(90, 90, 90);
 
 cv::Mat Room() {
   cv::Mat bgr(kHeight, kWidth, CV_8UC3, cv::Scalar(170, 185, 190));  // a pale wall
@@ -82,7 +83,7 @@ TEST(SkinTrackerTest, NoSkinAnEmptySceneAndABlackImageGiveNoEstimateWithTheReaso
   EXPECT_FALSE(empty.valid);
   EXPECT_EQ(empty.failure, common::Failure::kNoPersonFound);
   EXPECT_NE(empty.failure_detail.find("no skin blob"), std::string::npos);
-  // A person in a blue shirt with no skin showing: foreground, but not skin.
+  // A person in a grey shirt with no skin showing: foreground, but not skin.
   cv::Mat shirt_only = Room();
   cv::rectangle(shirt_only, cv::Rect(130, 60, 60, 140), kShirt, cv::FILLED);
   for (int f = 1; f < 4; ++f) {
@@ -126,6 +127,61 @@ TEST(SkinTrackerTest, HandCentreIsTheFarEndOfABareForearm) {
   EXPECT_LT(HandCentre(arm, &low_chest).y(), 120);
 }
 
+TEST(SkinTrackerTest, BottlesOfTheBarStockAreObjectBlobsOfTheirClass) {
+  // A green bottle put out on the bar after the empty room was recorded, and a person.
+  const ColourClassModel model;
+  int green = -1;
+  for (int k = 0; k < model.NumObjectClasses(); ++k) {
+    if (model.ClassName(k) == "green_glass") green = k;
+  }
+  ASSERT_GE(green, 0);
+  auto scene = [] {
+    cv::Mat bgr = WithPerson(Room(), 100);
+    cv::rectangle(bgr, cv::Rect(240, 120, 16, 50), cv::Scalar(51, 128, 26), cv::FILLED);  // sRGB (0.1, 0.5, 0.2)
+    return bgr;
+  };
+  SkinTrackerEstimator e{Options{}};
+  e.Reset(EmptyRoom(5));
+  common::Estimate last;
+  for (int f = 0; f < 10; ++f) last = e.Process(Observe(scene(), f));
+  ASSERT_TRUE(last.valid) << common::FailureText(last.failure, last.failure_detail);
+  int objects = 0, skin = 0;
+  for (const common::TrackedBlob& b : last.blobs) {
+    if (b.blob_class != common::BlobClass::kObject) {
+      ++skin;
+      EXPECT_EQ(b.colour_class, -1);
+      EXPECT_LT(b.track_id, kObjectTrackIdStride);
+      continue;
+    }
+    ++objects;
+    EXPECT_EQ(b.colour_class, green);
+    EXPECT_GE(b.track_id, (green + 1) * kObjectTrackIdStride);
+    EXPECT_NEAR(b.centre_px.x(), 247.5, 1.0);
+    EXPECT_NEAR(b.centre_px.y(), 144.5, 1.0);
+  }
+  EXPECT_EQ(objects, 1);
+  EXPECT_EQ(skin, 3);
+  EXPECT_EQ(last.people.size(), 1u);  // a bottle is not a person
+
+  // The bottle alone is still reported (a valid estimate with nobody in it); with objects
+  // off, the same frame has no blob at all.
+  cv::Mat bottle_only = Room();
+  cv::rectangle(bottle_only, cv::Rect(240, 120, 16, 50), cv::Scalar(51, 128, 26), cv::FILLED);
+  SkinTrackerEstimator alone{Options{}};
+  alone.Reset(EmptyRoom(5));
+  for (int f = 0; f < 5; ++f) last = alone.Process(Observe(bottle_only, f));
+  ASSERT_TRUE(last.valid);
+  ASSERT_EQ(last.blobs.size(), 1u);
+  EXPECT_TRUE(last.people.empty());
+  Options off;
+  off.track_objects = false;
+  SkinTrackerEstimator skin_only{off};
+  skin_only.Reset(EmptyRoom(5));
+  for (int f = 0; f < 5; ++f) last = skin_only.Process(Observe(bottle_only, f));
+  EXPECT_FALSE(last.valid);
+  EXPECT_EQ(last.failure, common::Failure::kNoPersonFound);
+}
+
 TEST(SkinTrackerTest, OptionsAreCheckedWithTheirPrefix) {
   Options o;
   std::string error;
@@ -133,6 +189,10 @@ TEST(SkinTrackerTest, OptionsAreCheckedWithTheirPrefix) {
   o.tracking.cell_px = 0;
   EXPECT_FALSE(o.IsValid(&error));
   EXPECT_EQ(error.rfind("tracking.", 0), 0u) << error;
+  Options q;
+  q.object_detection.min_blob_area_px = -1;
+  EXPECT_FALSE(q.IsValid(&error));
+  EXPECT_EQ(error.rfind("object_detection.", 0), 0u) << error;
   // Every field can be set by name.
   Options p;
   std::vector<common::OptionField> fields = p.Fields();
