@@ -5,6 +5,7 @@
 #include <cassert>
 #include <cstdint>
 #include <cmath>
+#include <numbers>
 
 #include "algorithms/common/rotation.h"
 
@@ -140,7 +141,10 @@ PersonView MakePersonView(const PersonTruth& truth, const common::SkeletonState&
   v.left_hand_box = labels.left_hand.Rect();
   v.right_hand_box = labels.right_hand.Rect();
   // Face: the head pixels, kept only when the face is towards the camera (within 90 degrees)
-  // and restricted to the projected front half of the head.
+  // and restricted to the projection of the face's surface: the front half of the head, from
+  // ear to ear and chin to brow, as much of it as faces the camera. (A flat rectangle in front
+  // of the skull, which this was, shrinks with the cosine of the yaw: at 60 degrees it held
+  // only the nose side, not the cheek and temple that a turned face still shows.)
   const Eigen::Isometry3d& T_head = state.T_world_joint[Index(Joint::kSkullbase)];
   const Eigen::Vector3d forward = T_head.linear() * Eigen::Vector3d::UnitZ();
   const Eigen::Vector3d to_cam = (cam - T_head.translation()).normalized();
@@ -152,13 +156,22 @@ PersonView MakePersonView(const PersonTruth& truth, const common::SkeletonState&
       const double head_h = (top - T_head.translation()).norm();
       const Eigen::Vector3d up = T_head.linear() * Eigen::Vector3d::UnitY();
       const Eigen::Vector3d left = T_head.linear() * Eigen::Vector3d::UnitX();
-      // The face surface lies about half a head height in front of the skull base.
-      const Eigen::Vector3d front = T_head.translation() + forward * (0.45 * head_h);
+      // The face's surface: a half elliptic cylinder about the head's up axis through the skull
+      // base, reaching kFaceDepth head heights forward (the nose) and kFaceHalfWidth to either
+      // side (the ears), from kChin to kBrow head heights along the up axis. Its points whose
+      // outward normal faces the camera bound the face.
+      constexpr double kFaceDepth = 0.45, kFaceHalfWidth = 0.55, kChin = -0.35, kBrow = 0.75;
+      constexpr int kAround = 18;  // 10 degree steps from ear to ear
       int x0 = INT32_MAX, y0 = INT32_MAX, x1 = INT32_MIN, y1 = INT32_MIN;
       bool any = false;
-      for (double a : {-0.35, 0.75}) {
-        for (double b : {-0.55, 0.55}) {
-          const Eigen::Vector3d p = front + up * (a * head_h) + left * (b * head_h);
+      for (int k = 0; k <= kAround; ++k) {
+        const double phi = std::numbers::pi * (static_cast<double>(k) / kAround - 0.5);
+        const Eigen::Vector3d radial = forward * (kFaceDepth * head_h * std::cos(phi)) +
+                                       left * (kFaceHalfWidth * head_h * std::sin(phi));
+        const Eigen::Vector3d normal = forward * (std::cos(phi) / kFaceDepth) + left * (std::sin(phi) / kFaceHalfWidth);
+        for (double a : {kChin, kBrow}) {
+          const Eigen::Vector3d p = T_head.translation() + up * (a * head_h) + radial;
+          if (normal.dot(cam - p) <= 0.0) continue;  // the far side of the face
           const auto uv = common::Project(camera, T_camera_world * p);
           if (!uv) continue;
           any = true;

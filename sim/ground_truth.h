@@ -37,7 +37,9 @@ struct PersonView {
   std::array<bool, common::kNumJoints> visible{};
   double torso_yaw_rad = 0.0;  ///< relative to this camera
   double head_yaw_rad = 0.0;   ///< relative to this camera
-  cv::Rect face_box;           ///< projected face region when the face is towards the camera
+  /// The face's visible surface (ear to ear, chin to brow) when the face is towards the camera
+  /// (within 90 degrees), within the head's pixels; empty otherwise.
+  cv::Rect face_box;
   cv::Rect left_hand_box;      ///< bounding box of the visible hand pixels (empty if none)
   cv::Rect right_hand_box;
   int mask_pixels = 0;         ///< pixels labelled with this person's id

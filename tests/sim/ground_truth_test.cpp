@@ -108,5 +108,35 @@ TEST(GroundTruthTest, ViewProjectsJointsAndReadsBoxesAndVisibilityFromLabels) {
   EXPECT_NEAR(v.torso_yaw_rad, 0.0, 1e-9);
 }
 
+TEST(GroundTruthTest, FaceBoxOfATurnedHeadHoldsItsCheekAndItsMiddle) {
+  // A face turned 70 degrees still shows cheek and temple back to the near ear: the box spans
+  // from the face's edge past the head's middle (the skull base's projection), and shrinks
+  // towards the face's side, not to the nose alone. Facing the camera it is the whole width.
+  const common::PinholeCamera cam = common::PinholeCamera::FromFov(320, 240, common::DegToRad(60));
+  const Eigen::Isometry3d T_world_camera = LookAt({0, 1.6, 1.5}, {0, 1.6, 0});
+  cv::Mat part(240, 320, CV_8U, cv::Scalar(Index(common::Segment::kHead)));
+  cv::Mat person(240, 320, CV_8U, cv::Scalar(1));
+  const cv::Mat depth;
+  auto view = [&](double yaw_deg, double* skull_x) {
+    Person p = Standing();
+    p.pose.root_rotation = Eigen::Quaterniond(Eigen::AngleAxisd(common::DegToRad(yaw_deg), Eigen::Vector3d::UnitY()));
+    const common::SkeletonState state = common::ForwardKinematics(p.model, p.pose);
+    const PersonTruth truth = MakePersonTruth(1, p.pose, state, p.root_height);
+    *skull_x = cam.Project(T_world_camera.inverse() * truth.joints_world_m[Index(Joint::kSkullbase)])->x();
+    return MakePersonView(truth, state, cam, T_world_camera, depth, part, person);
+  };
+  double front_x = 0.0, turned_x = 0.0;
+  const PersonView front = view(0.0, &front_x);
+  const PersonView turned = view(70.0, &turned_x);
+  EXPECT_NEAR(common::RadToDeg(turned.head_yaw_rad), 70.0, 1.0);
+  ASSERT_GT(front.face_box.area(), 0);
+  ASSERT_GT(turned.face_box.area(), 0);
+  EXPECT_NEAR(front.face_box.x + 0.5 * front.face_box.width, front_x, 1.5);  // symmetric
+  EXPECT_LT(turned.face_box.x, turned_x);
+  EXPECT_GT(turned.face_box.x + turned.face_box.width, turned_x);
+  EXPECT_LT(turned.face_box.width, front.face_box.width);
+  EXPECT_GT(turned.face_box.width, front.face_box.width / 3);  // cos 70 deg of a flat face would be 0.34
+}
+
 }  // namespace
 }  // namespace posebench::sim
