@@ -93,8 +93,8 @@ check:
     skin_tracker/detection.false_detections: {max: 300}                  # [131 people]
     skin_tracker/tracking.mota_percent: {min: 30}                        # [47.9 %]
     skin_tracker/tracking.identity_switches: {max: 10}                   # [2]
-    skin_tracker/blobs.face_detection_rate_percent: {min: 80}            # [96.1 %, bartender]
-    ci_head_turning/skin_tracker/blobs.face_detection_rate_percent: {min: 50}  # [63.4 %: a turned head's face box is its front half]
+    skin_tracker/blobs.face_detection_rate_percent: {min: 80}            # [93.0 %, bartender]
+    ci_head_turning/skin_tracker/blobs.face_detection_rate_percent: {min: 90}  # [98.8 %]
     skin_tracker/blobs.detection_rate_percent: {min: 45}                 # [56.6 %, head turning]
     skin_tracker/blobs.precision_percent: {min: 15}                      # [24.9 %]
     skin_tracker/blobs.classification_accuracy_percent: {min: 45}        # [60.9 %, bartender]
@@ -102,13 +102,19 @@ check:
     ci_bartender/skin_tracker/blobs.right_hand_detection_rate_percent: {min: 15}  # [27.7 %]
     # (ci_head_turning's right hand hangs below the image: 0 %, held by the baseline alone.)
     skin_tracker/blobs.identity_switches: {max: 90}                      # [35]
-    skin_tracker/blobs.identity_switches_per_person_minute: {max: 110}   # [44.9]
+    skin_tracker/blobs.identity_switches_per_person_minute: {max: 110}   # [38.5]
+    # The bar's three bottles (put out after the empty bar), tracked by their colour classes;
+    # the issue: each in at least 95 % of the frames where it is visible.
+    ci_bartender/skin_tracker/objects.worst_detection_rate_percent: {min: 95}  # [99.4 %]
+    ci_bartender/skin_tracker/objects.detection_rate_percent: {min: 95}  # [99.4 %]
+    ci_bartender/skin_tracker/objects.identity_switches: {max: 5}        # [0]
+    ci_bartender/skin_tracker/objects.precision_percent: {min: 10}       # [19.5 %: shirts of the glass colours]
     # face_pose_lsm (paper 002's head yaw, on skin_tracker's faces) on the same two. The
     # success-by-angle figures (head_yaw.success_LLL_UUU_percent) are held by the baseline.
-    face_pose_lsm/detection.dp_percent: {min: 50}                        # [71.0 %, bartender]
+    face_pose_lsm/detection.dp_percent: {min: 50}                        # [59.9 %, bartender]
     face_pose_lsm/detection.false_detections: {max: 40}                  # [10 people]
     face_pose_lsm/tracking.mota_percent: {min: 40}                       # [69.5 %]
-    face_pose_lsm/head_yaw.dp_percent: {min: 50}                         # [71.0 %]
+    face_pose_lsm/head_yaw.dp_percent: {min: 50}                         # [59.9 %]
     face_pose_lsm/head_yaw.success_percent: {min: 40}                    # [57.6 %, bartender]
     ci_head_turning/face_pose_lsm/head_yaw.success_percent: {min: 85}    # [98.7 %; the issue: 90 up to 60 deg]
     face_pose_lsm/head_yaw.mean_error_deg: {max: 20}                     # [9.3 deg]

@@ -43,9 +43,11 @@ people:
 props:
   # The bar counter between the customers (z < 1.35) and the robot (z > 1.85).
   - {kind: table, position_m: [0, 0, 1.6], params: {height_m: 1.05, size_x_m: 3.0, size_z_m: 0.5, top_thickness_m: 0.05, leg_width_m: 0.08}, color_rgb: [0.30, 0.18, 0.10]}
-  - {kind: bottle, position_m: [-0.48, 1.05, 1.5], params: {height_m: 0.30}, color_rgb: [0.10, 0.50, 0.20]}
-  - {kind: bottle, position_m: [-0.12, 1.05, 1.55], params: {height_m: 0.25}, color_rgb: [0.45, 0.25, 0.08]}
-  - {kind: bottle, position_m: [0.11, 1.05, 1.5], params: {height_m: 0.32}, color_rgb: [0.15, 0.30, 0.75]}
+  # Bottles put out after the empty bar was recorded: foreground to the skin tracker, whose
+  # object colour classes track them (the sequence's frames are as without this).
+  - {kind: bottle, position_m: [-0.48, 1.05, 1.5], params: {height_m: 0.30}, color_rgb: [0.10, 0.50, 0.20], in_empty_scene: false}
+  - {kind: bottle, position_m: [-0.12, 1.05, 1.55], params: {height_m: 0.25}, color_rgb: [0.45, 0.25, 0.08], in_empty_scene: false}
+  - {kind: bottle, position_m: [0.11, 1.05, 1.5], params: {height_m: 0.32}, color_rgb: [0.15, 0.30, 0.75], in_empty_scene: false}
 cameras:
   # The robot bartender's head camera: 0.65 m behind the bar at 1.5 m, looking level over the
   # counter at the customers (1.2 - 2.5 m away); the bar's front edge is the bottom of the image.
