@@ -142,7 +142,8 @@ class SkinTrackerEstimator final : public common::DescribedEstimator<SkinTracker
   static constexpr common::EstimatorDescriptor kDescriptor{
       .name = "skin_tracker",
       .description = "paper 002: skin-colour blobs (Bayesian skin model with online adaptation, Kalman "
-                     "tracks with pixel hypotheses), classified face / left hand / right hand",
+                     "tracks with pixel hypotheses), classified face / left hand / right hand; bottles "
+                     "by colour classes",
       .paper = "002",
       .needs = common::Input::kRgb | common::Input::kEmptyScene,
       .gives = common::OutputSet(common::Output::kBlobs),
