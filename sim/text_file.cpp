@@ -38,4 +38,23 @@ bool ReadTextFile(const std::string& path, std::string* text, std::string* error
   return true;
 }
 
+bool WriteTextFile(const std::string& path, const std::string& text, std::string* error) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    f << text;
+    if (!f) {
+      *error = tmp + ": cannot write";
+      return false;
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    *error = "cannot move " + tmp + " to " + path + ": " + ec.message();
+    return false;
+  }
+  return true;
+}
+
 }  // namespace posebench::sim

@@ -52,6 +52,7 @@
 #include "algorithms/skin_tracker/colour_classes.h"
 #include "sim/avatar/avatar_preset.h"
 #include "sim/scenario/scenario.h"
+#include "sim/text_file.h"
 #include "sim/world.h"
 
 namespace {
@@ -566,18 +567,8 @@ int main(int argc, char** argv) {
     text << (v.find('.') == std::string::npos ? v : v + "f") << ((i + 1) % classes != 0 ? ", " : ",\n");
   }
   text << "};\n";
-  // Written whole or not at all.
-  const std::string tmp = out_path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text.str();
-    if (!f) {
-      std::cerr << "posebench_object_colours: cannot write " << tmp << "\n";
-      return 1;
-    }
-  }
-  if (std::rename(tmp.c_str(), out_path.c_str()) != 0) {
-    std::cerr << "posebench_object_colours: cannot move " << tmp << " to " << out_path << "\n";
+  if (!sim::WriteTextFile(out_path, text.str(), &error)) {
+    std::cerr << "posebench_object_colours: " << error << "\n";
     return 1;
   }
   std::cerr << "posebench_object_colours: wrote " << out_path << " (" << t.cells.size() << " cells, space "

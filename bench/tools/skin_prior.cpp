@@ -35,6 +35,7 @@
 #include "algorithms/skin_tracker/skin_colour.h"
 #include "sim/avatar/avatar_preset.h"
 #include "sim/scenario/scenario.h"
+#include "sim/text_file.h"
 #include "sim/world.h"
 
 namespace {
@@ -276,18 +277,9 @@ int main(int argc, char** argv) {
   }
   if (k % 16 != 0) text << "\n";
   text << "};\n";
-  // Written whole or not at all.
-  const std::string tmp = out_path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text.str();
-    if (!f) {
-      std::cerr << "posebench_skin_prior: cannot write " << tmp << "\n";
-      return 1;
-    }
-  }
-  if (std::rename(tmp.c_str(), out_path.c_str()) != 0) {
-    std::cerr << "posebench_skin_prior: cannot move " << tmp << " to " << out_path << "\n";
+  std::string error;
+  if (!sim::WriteTextFile(out_path, text.str(), &error)) {
+    std::cerr << "posebench_skin_prior: " << error << "\n";
     return 1;
   }
   std::cerr << "posebench_skin_prior: wrote " << out_path << " (" << skin_pixels << " skin pixels)\n";
