@@ -251,6 +251,21 @@ bool ViewFromJson(const json& value, const std::string& key, PersonView* v, std:
          JsonInt(value["mask_pixels"], JsonKey(key, "mask_pixels"), &v->mask_pixels, error);
 }
 
+// A views object names only the sequence's cameras (each of which the caller has read).
+bool OnlyCameraKeys(const json& views, const std::string& views_key, const std::vector<std::string>& camera_names,
+                    std::string* error) {
+  if (views.size() == camera_names.size()) return true;
+  for (const auto& item : views.items()) {
+    bool known = false;
+    for (const std::string& name : camera_names) known = known || item.key() == name;
+    if (!known) {
+      *error = JsonKey(views_key, item.key()) + ": not a camera of the sequence";
+      return false;
+    }
+  }
+  return true;
+}
+
 bool PersonFromJson(const json& value, const std::string& key,
                     const std::vector<std::string>& camera_names, PersonTruth* p,
                     std::string* error) {
@@ -303,17 +318,7 @@ bool PersonFromJson(const json& value, const std::string& key,
     if (!view || !ViewFromJson(*view, JsonKey(views_key, camera_names[ci]), &p->views[ci], error))
       return false;
   }
-  if (views.size() != camera_names.size()) {
-    for (const auto& item : views.items()) {
-      bool known = false;
-      for (const std::string& name : camera_names) known = known || item.key() == name;
-      if (!known) {
-        *error = JsonKey(views_key, item.key()) + ": not a camera of the sequence";
-        return false;
-      }
-    }
-  }
-  return true;
+  return OnlyCameraKeys(views, views_key, camera_names, error);
 }
 
 bool ObjectFromJson(const json& value, const std::string& key, const std::vector<std::string>& camera_names,
@@ -353,17 +358,7 @@ bool ObjectFromJson(const json& value, const std::string& key, const std::vector
       return JsonFail(view_key, "a box exactly when visible_pixels > 0", *view, error);
     }
   }
-  if (views.size() != camera_names.size()) {
-    for (const auto& item : views.items()) {
-      bool known = false;
-      for (const std::string& name : camera_names) known = known || item.key() == name;
-      if (!known) {
-        *error = JsonKey(views_key, item.key()) + ": not a camera of the sequence";
-        return false;
-      }
-    }
-  }
-  return true;
+  return OnlyCameraKeys(views, views_key, camera_names, error);
 }
 
 }  // namespace
