@@ -470,8 +470,8 @@ namespace posebench::skin_tracker {
 
 std::vector<common::OptionField> BlobDetectionOptions::Fields() {
   return {
-      {"high_threshold", "P(skin)", "hysteresis: a blob's seed pixels", &high_threshold},
-      {"low_threshold", "P(skin)", "hysteresis: the pixels a blob grows over", &low_threshold},
+      {"high_threshold", "probability", "hysteresis: a blob's seed pixels", &high_threshold},
+      {"low_threshold", "probability", "hysteresis: the pixels a blob grows over", &low_threshold},
       {"min_blob_area_px", "px", "smallest blob", &min_blob_area_px},
       {"close_radius_px", "px", "radius of the closing that joins broken blobs (0: none)", &close_radius_px},
   };

@@ -38,8 +38,9 @@
 namespace posebench::skin_tracker {
 
 struct BlobDetectionOptions {
-  /// Hysteresis: a blob needs a pixel of at least high_threshold (P(s | c)) and grows over the
-  /// connected pixels of at least low_threshold. Argyros and Lourakis' 0.5 and 0.15.
+  /// Hysteresis: a blob needs a pixel of at least high_threshold (P(s | c) for skin, P(c_k | x)
+  /// for an object class) and grows over the connected pixels of at least low_threshold.
+  /// Argyros and Lourakis' 0.5 and 0.15.
   double high_threshold = 0.5;
   double low_threshold = 0.15;
   /// Smaller components are noise: a hand at 4 m from a Kinect is about 12 x 12 pixels.
