@@ -1,18 +1,26 @@
 name: paper000_test_case_2
-description: Paper 000's kind of test sequence 2 - one user roughly facing a Kinect v1 at 2.0 m in an office, raising hands, rotating, bending and stretching for 28 s (Table 1's OpenNI comparison).
-fps: 15
-frames: 420
+description: >-
+  Paper 000's kind of test sequence 2 - one user (median woman, green checked long-sleeved
+  shirt, long hair) roughly facing a Kinect v1 at 2.0 m in a cluttered office, raising both
+  hands, turning the torso, turning in place to -90 deg and back, stretching, waving and bending
+  for 28 s at 30 fps (Table 1's OpenNI comparison).
+fps: 30
+frames: 840             # 28 s, as a Kinect v1 records
 seed: 102
+room: {floor: true, walls: true, clutter: true}
 people:
   - preset: female_p50
-    start: {x_m: -0.3, z_m: 0.0, yaw_deg: 15}
+    look: {shirt_rgb: [0.10, 0.45, 0.25], shirt_rgb2: [0.90, 0.90, 0.85], shirt_pattern: checks, sleeves: long, hair: long}
+    start: {x_m: -0.3, z_m: 0.0, yaw_deg: 12}
+    # Natural clip lengths (duration_s only cuts turn_in_place at -90 deg and back at 0): 28.6 s.
     motion:
-      - {clip: raise_both_hands, duration_s: 4}
-      - {clip: point_sideways, duration_s: 4, side: left}
-      - {clip: turn_torso, duration_s: 5, angle_deg: 50}
-      - {clip: stretch, duration_s: 5}
-      - {clip: wave, duration_s: 5, side: left}
-      - {clip: bend_forward, duration_s: 5, angle_deg: 40}
+      - {clip: raise_both_hands}                                   # 4.0 s
+      - {clip: turn_torso, angle_deg: 50, hold_s: 0.5}             # 6.9 s, +-50 deg
+      - {clip: turn_in_place, side: right, hold_s: 0.5, duration_s: 3.1}  # whole body to -90 deg
+      - {clip: turn_in_place, side: left, hold_s: 0.5, duration_s: 2.6}   # and back to 0
+      - {clip: stretch, hold_s: 1.0}                               # 4.0 s
+      - {clip: wave, side: left, hold_s: 1.5}                      # 3.5 s
+      - {clip: bend_forward, angle_deg: 40, hold_s: 0.5}           # 4.5 s
 props:
   - {kind: table, position_m: [1.4, 0, -0.8], yaw_deg: 15}
   - {kind: chair, position_m: [-1.3, 0, -0.6], yaw_deg: 40}
@@ -20,5 +28,7 @@ cameras:
   - name: kinect
     model: kinect_v1
     position_m: [0.0, 1.2, 2.0]
-    look_at_m: [0.0, 1.0, 0.0]
+    look_at_m: [0.0, 1.05, 0.0]
+    sensor: {depth: true, depth_noise: true, rgb_noise: true}
+    background_frames: 30   # the empty office, for the skin tracker's background model
     detectors: [kinect_skeleton]
