@@ -85,6 +85,7 @@ constexpr LineKey kPersonKeys[] = {
     {"dof_deg", Output::kJointAngles},
     {"floor_xz_m", Output::kFloorPosition},
     {"posture", Output::kPosture},
+    {"extra", std::nullopt},
 };
 
 const LineKey* FindKey(const std::string& name, const LineKey* begin, const LineKey* end) {
@@ -294,8 +295,10 @@ bool PersonToJson(const common::PersonEstimate& e, common::Outputs outputs, cons
   }
   if (e.joints_world_m) {
     if (!declared(Output::kJoints, "joints_world_m")) return false;
-    ordered_json joints;
+    // The joints the method gives: an upper-body method gives some of them, NaN for the rest.
+    ordered_json joints = ordered_json::object();
     for (int j = 0; j < common::kNumJoints; ++j) {
+      if ((*e.joints_world_m)[j].array().isNaN().any()) continue;
       ordered_json p = ordered_json::array();
       for (int k = 0; k < 3; ++k) {
         if (!finite((*e.joints_world_m)[j][k], "joints_world_m", &v)) return false;
@@ -339,6 +342,18 @@ bool PersonToJson(const common::PersonEstimate& e, common::Outputs outputs, cons
   if (e.posture) {
     if (!declared(Output::kPosture, "posture")) return false;
     line["posture"] = common::PostureName(*e.posture);
+  }
+  if (!e.extra.empty()) {
+    ordered_json extra = ordered_json::object();
+    for (const auto& [name, value] : e.extra) {
+      if (!common::IsExtraName(name)) {
+        *error = at + "extra: \"" + name + "\" is not a lower_snake_case name";
+        return false;
+      }
+      if (!finite(value, "extra", &v)) return false;
+      extra[name] = v;
+    }
+    line["extra"] = extra;
   }
   return true;
 }
@@ -440,14 +455,16 @@ bool PersonFromJson(const json& object, const std::string& prefix, common::Perso
     out->head_yaw_rad = rad;
   }
   if (object.contains("joints_world_m")) {
+    // Any subset of the joints, by name; the others stay NaN (not given).
     std::array<Eigen::Vector3d, common::kNumJoints> joints;
+    joints.fill(Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
     if (!AllNames(
             object["joints_world_m"], key("joints_world_m"), common::kNumJoints, JointNameOf,
             "H-anim joints",
             [&](const json& v, const std::string& k, int j) {
               return sim::JsonVector<3>(v, k, &joints[j], error);
             },
-            error)) {
+            error, /*require_all=*/false)) {
       return false;
     }
     out->joints_world_m = joints;
@@ -494,6 +511,18 @@ bool PersonFromJson(const json& object, const std::string& prefix, common::Perso
     const auto posture = p.is_string() ? common::PostureFromName(p.get<std::string>()) : std::nullopt;
     if (!posture) return JsonFail(key("posture"), "\"standing\", \"sitting\" or \"lying\"", p, error);
     out->posture = *posture;
+  }
+  if (object.contains("extra")) {
+    const json& x = object["extra"];
+    if (!x.is_object()) return JsonFail(key("extra"), "an object of named numbers", x, error);
+    for (const auto& item : x.items()) {
+      if (!common::IsExtraName(item.key())) {
+        return JsonFail(JsonKey(key("extra"), item.key()), "a lower_snake_case name", x, error);
+      }
+      double value = 0.0;
+      if (!JsonNumber(item.value(), JsonKey(key("extra"), item.key()), &value, error)) return false;
+      out->extra.emplace_back(item.key(), value);
+    }
   }
   return true;
 }

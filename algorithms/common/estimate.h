@@ -130,7 +130,15 @@ struct PersonEstimate {
   /// Where the head is in image camera_index, pixels (OpenCV convention): how the scorer
   /// matches people for a method that knows nothing in 3D (bench/scoring.h). Not scored.
   std::optional<Eigen::Vector2d> head_px;
+  /// A method's own figures for the person that no output holds (paper 000's torso ellipsoid:
+  /// its pitch, roll and semi-axes): written to estimates files under "extra" in the order
+  /// given (read back in name order), not scored. Names are lower_snake_case with their unit
+  /// ("torso_pitch_deg"); values finite.
+  std::vector<std::pair<std::string, double>> extra;
 };
+
+/// Whether `name` can name an extra figure: lower_snake_case ([a-z][a-z0-9_]*).
+bool IsExtraName(const std::string& name);
 
 struct Estimate {
   /// False when the method failed this frame; failure says why (Fail sets both). A valid

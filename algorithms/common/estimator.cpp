@@ -61,6 +61,14 @@ std::string FailureText(Failure failure, const std::string& detail) {
   return text;
 }
 
+bool IsExtraName(const std::string& name) {
+  if (name.empty() || name[0] < 'a' || name[0] > 'z') return false;
+  for (const char c : name) {
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) return false;
+  }
+  return true;
+}
+
 std::string FailureText(const Estimate& estimate) {
   return estimate.valid ? std::string() : FailureText(estimate.failure, estimate.failure_detail);
 }

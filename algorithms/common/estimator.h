@@ -40,6 +40,7 @@ using Inputs = std::uint32_t;
 constexpr Inputs operator|(Input a, Input b) {
   return static_cast<Inputs>(a) | static_cast<Inputs>(b);
 }
+constexpr Inputs operator|(Inputs a, Input b) { return a | static_cast<Inputs>(b); }
 constexpr bool Has(Inputs set, Input i) { return (set & static_cast<Inputs>(i)) != 0; }
 /// The set holding one input.
 constexpr Inputs InputSet(Input i) { return static_cast<Inputs>(i); }

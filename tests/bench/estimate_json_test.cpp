@@ -43,6 +43,47 @@ constexpr common::Outputs kAll = Output::kTorsoYaw | Output::kHeadYaw | Output::
                                  Output::kJointAngles | Output::kFloorPosition | Output::kPosture |
                                  Output::kBlobs;
 
+// An upper-body method gives some joints (the rest NaN: not given) and figures of its own.
+TEST(EstimateJsonTest, SomeJointsAndExtraFiguresRoundTrip) {
+  const testing::TempDir dir;
+  EstimatesFile file;
+  file.estimator = "upper_body";
+  file.outputs = Output::kTorsoYaw | Output::kJoints;
+  common::Estimate e;
+  e.valid = true;
+  common::PersonEstimate& p = e.AddPerson(0, 5);
+  p.torso_yaw_rad = 0.25;
+  std::array<Eigen::Vector3d, common::kNumJoints> joints;
+  joints.fill(Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
+  joints[common::Index(common::Joint::kLShoulder)] = Eigen::Vector3d(0.2, 1.4, 0.1);
+  p.joints_world_m = joints;
+  p.extra = {{"torso_pitch_deg", 12.5}, {"torso_a_m", 0.18}};
+  file.frames = {e};
+  std::string error;
+  ASSERT_TRUE(WriteEstimatesFile((dir / "est.jsonl").string(), file, &error)) << error;
+  const std::string text = ReadText(dir / "est.jsonl");
+  EXPECT_NE(text.find(R"("joints_world_m":{"l_shoulder":[0.2,1.4,0.1]})"), std::string::npos) << text;
+  EXPECT_NE(text.find(R"("extra":{"torso_pitch_deg":12.5,"torso_a_m":0.18})"), std::string::npos) << text;
+  EstimatesFile read;
+  ASSERT_TRUE(ReadEstimatesFile((dir / "est.jsonl").string(), 1, &read, &error)) << error;
+  const common::PersonEstimate& b = read.frames[0]->people.at(0);
+  for (int j = 0; j < common::kNumJoints; ++j) {
+    EXPECT_EQ((*b.joints_world_m)[j].allFinite(), j == common::Index(common::Joint::kLShoulder)) << j;
+  }
+  EXPECT_EQ((*b.joints_world_m)[common::Index(common::Joint::kLShoulder)], Eigen::Vector3d(0.2, 1.4, 0.1));
+  // Read back in name order.
+  ASSERT_EQ(b.extra.size(), 2u);
+  EXPECT_EQ(b.extra[0].first, "torso_a_m");
+  EXPECT_EQ(b.extra[0].second, 0.18);
+  EXPECT_EQ(b.extra[1].first, "torso_pitch_deg");
+  EXPECT_EQ(b.extra[1].second, 12.5);
+  // A name that is not lower_snake_case is refused on writing too.
+  file.frames[0]->people[0].extra = {{"Pitch", 1.0}};
+  EXPECT_FALSE(WriteEstimatesFile((dir / "bad.jsonl").string(), file, &error));
+  EXPECT_NE(error.find("extra: \"Pitch\" is not a lower_snake_case name"), std::string::npos) << error;
+  EXPECT_FALSE(fs::exists(dir / "bad.jsonl"));
+}
+
 TEST(EstimateJsonTest, FileRoundTripsWithinTheRounding) {
   const testing::TempDir dir;
   EstimatesFile file;
@@ -237,8 +278,11 @@ TEST(EstimateJsonTest, MalformedFilesNameFileLineAndKey) {
       {nullptr, {R"({"frame":0,"valid":"yes"})"}, R"(2: valid: expected true or false, got "yes")"},
       {nullptr, {R"({"frame":0,"camera":-1})"}, "2: camera: expected a camera index >= 0, got -1"},
       {nullptr,
-       {R"({"frame":0,"joints_world_m":{"humanoid_root":[0,1,0]}})"},
-       R"(2: joints_world_m: missing "sacroiliac" (all 17 H-anim joints are required))"},
+       {R"({"frame":0,"extra":{"Torso Pitch":1}})"},
+       R"(2: extra.Torso Pitch: expected a lower_snake_case name)"},
+      {nullptr,
+       {R"({"frame":0,"extra":{"torso_pitch_deg":"up"}})"},
+       R"(2: extra.torso_pitch_deg: expected a number, got "up")"},
       {nullptr,
        {R"({"frame":0,"joints_world_m":{"l_knee":[0,1]}})"},
        "2: joints_world_m.l_knee: expected an array of 3 numbers, got [0,1]"},
