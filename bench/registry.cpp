@@ -9,6 +9,7 @@
 #include "algorithms/openpose_body25/openpose_body25.h"
 #include "algorithms/skin_tracker/skin_tracker.h"
 #include "algorithms/torso_pca/torso_pca.h"
+#include "algorithms/torso_rgbd/torso_rgbd.h"
 
 namespace posebench::bench {
 
@@ -23,6 +24,7 @@ std::vector<EstimatorInfo> BuiltInEstimators() {
       MakeEstimatorInfo<openpose_body25::OpenPoseBody25Estimator>(),
       MakeEstimatorInfo<skin_tracker::SkinTrackerEstimator>(),
       MakeEstimatorInfo<torso_pca::TorsoPcaEstimator>(),
+      MakeEstimatorInfo<torso_rgbd::TorsoRgbdEstimator>(),
   };
 }
 

@@ -23,4 +23,4 @@ scenarios:
   - paper000/two_users.yaml
   - paper000/four_users.yaml
   - paper000/mid_motion.yaml
-estimators: [kinect_skeleton, torso_pca]
+estimators: [torso_rgbd, kinect_skeleton, torso_pca]

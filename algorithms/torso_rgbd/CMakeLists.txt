@@ -1,0 +1,8 @@
+posebench_add_estimator(torso_rgbd
+  camera_rays.cpp
+  primitives.cpp
+  shoulder_filter.cpp
+  shoulders.cpp
+  silhouette.cpp
+  torso_rgbd.cpp
+  USES skin_tracker)

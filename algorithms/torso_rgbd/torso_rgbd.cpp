@@ -1,0 +1,664 @@
+#include "algorithms/torso_rgbd/torso_rgbd.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Eigenvalues>
+
+#include "algorithms/common/anthropometry.h"
+#include "algorithms/common/rotation.h"
+
+namespace posebench::torso_rgbd {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+const Eigen::Vector3d kNaNPoint = Eigen::Vector3d::Constant(kNaN);
+
+bool Fail(std::string* error, const std::string& message) {
+  if (error) *error = message;
+  return false;
+}
+
+// IsValid of a nested options struct, its message prefixed with the struct's field name.
+template <typename T>
+bool Nested(const T& options, const char* prefix, std::string* error) {
+  if (options.IsValid(error)) return true;
+  if (error) *error = prefix + *error;
+  return false;
+}
+
+// Median of the valid depths in a square of half-size r around (x, y); 0 when none.
+double MedianDepth(const cv::Mat& depth_m, int x, int y, int r, std::vector<float>* buffer) {
+  buffer->clear();
+  for (int yy = std::max(0, y - r); yy <= std::min(depth_m.rows - 1, y + r); ++yy) {
+    for (int xx = std::max(0, x - r); xx <= std::min(depth_m.cols - 1, x + r); ++xx) {
+      const float z = depth_m.at<float>(yy, xx);
+      if (z > 0.0f) buffer->push_back(z);
+    }
+  }
+  if (buffer->empty()) return 0.0;
+  auto mid = buffer->begin() + static_cast<std::ptrdiff_t>(buffer->size() / 2);
+  std::nth_element(buffer->begin(), mid, buffer->end());
+  return *mid;
+}
+
+// A right-handed basis whose first column is `d` (unit).
+Eigen::Matrix3d BasisAlong(const Eigen::Vector3d& d, const Eigen::Vector3d& hint) {
+  Eigen::Vector3d b = hint - hint.dot(d) * d;
+  if (b.norm() < 1e-6) b = d.unitOrthogonal();
+  b.normalize();
+  Eigen::Matrix3d Q;
+  Q.col(0) = d;
+  Q.col(1) = b;
+  Q.col(2) = d.cross(b);
+  return Q;
+}
+
+bool InsideConvexQuad(const Eigen::Vector2d q[4], const Eigen::Vector2d& p) {
+  int sign = 0;
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector2d e = q[(i + 1) % 4] - q[i];
+    const Eigen::Vector2d v = p - q[i];
+    const double c = e.x() * v.y() - e.y() * v.x();
+    const int s = c > 0.0 ? 1 : (c < 0.0 ? -1 : 0);
+    if (s == 0) continue;
+    if (sign == 0) sign = s;
+    if (s != sign) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool Options::IsValid(std::string* error) const {
+  if (!Nested(skin, "skin.", error) || !Nested(silhouette, "silhouette.", error) ||
+      !Nested(shoulders, "shoulders.", error) || !Nested(pairs, "pairs.", error) || !Nested(filter, "filter.", error) ||
+      !Nested(torso_fit, "torso_fit.", error) || !Nested(arm_fit, "arm_fit.", error)) {
+    return false;
+  }
+  if (!(face_height_fraction > 0.5 && face_height_fraction <= 1.0)) {
+    return Fail(error, "face_height_fraction must be in (0.5, 1]");
+  }
+  if (height_frames < 1) return Fail(error, "height_frames must be >= 1");
+  if (!(min_height_m > 0.0) || !(max_height_m > min_height_m)) return Fail(error, "need 0 < min_height_m < max_height_m");
+  if (!(window_half_width_h > 0.0) || !(window_above_h > 0.0) || !(window_below_h > 0.0)) {
+    return Fail(error, "window_half_width_h, window_above_h and window_below_h must be > 0");
+  }
+  if (!(torso_half_width_h > 0.0) || !(torso_half_length_h > 0.0) || !(torso_half_depth_h > 0.0)) {
+    return Fail(error, "torso semi-axes must be > 0");
+  }
+  if (!(torso_sample_length_h > 0.0) || !(torso_sample_inset_h >= 0.0)) {
+    return Fail(error, "torso_sample_length_h must be > 0 and torso_sample_inset_h >= 0");
+  }
+  if (torso_sample_px < 1 || arm_sample_px < 1) return Fail(error, "torso_sample_px and arm_sample_px must be >= 1");
+  if (min_torso_points < 9 || min_arm_points < 9) {
+    return Fail(error, "min_torso_points and min_arm_points must be >= 9 (an ellipsoid has 9 parameters)");
+  }
+  if (!(arm_torso_exclusion >= 1.0) || !(arm_margin_h >= 0.0) || !(arm_radius_h > 0.0)) {
+    return Fail(error, "need arm_torso_exclusion >= 1, arm_margin_h >= 0, arm_radius_h > 0");
+  }
+  if (max_missed_frames < 0 || face_memory_frames < 0) return Fail(error, "max_missed_frames and face_memory_frames must be >= 0");
+  return true;
+}
+
+std::vector<common::OptionField> Options::Fields() {
+  std::vector<common::OptionField> f = {
+      {"face_height_fraction", "fraction of H", "face centroid's height above the floor over stature", &face_height_fraction},
+      {"height_frames", "frames", "H is the median of a face track's first this many frames", &height_frames},
+      {"min_height_m", "m", "shortest standing user", &min_height_m},
+      {"max_height_m", "m", "tallest standing user", &max_height_m},
+      {"window_half_width_h", "fraction of H", "silhouette window: to each side of the face", &window_half_width_h},
+      {"window_above_h", "fraction of H", "silhouette window: above the face centre", &window_above_h},
+      {"window_below_h", "fraction of H", "silhouette window: below the face centre", &window_below_h},
+      {"torso_half_width_h", "fraction of H", "torso ellipsoid's start: half width", &torso_half_width_h},
+      {"torso_half_length_h", "fraction of H", "torso ellipsoid's start: half length", &torso_half_length_h},
+      {"torso_half_depth_h", "fraction of H", "torso ellipsoid's start: half depth", &torso_half_depth_h},
+      {"torso_centre_below_shoulders_h", "fraction of H", "torso ellipsoid's start: centre below the shoulders",
+       &torso_centre_below_shoulders_h},
+      {"torso_sample_length_h", "fraction of H", "torso points from the shoulders down this far", &torso_sample_length_h},
+      {"torso_sample_inset_h", "fraction of H", "torso points this far inside the shoulders", &torso_sample_inset_h},
+      {"torso_sample_px", "px", "torso points every this many pixels", &torso_sample_px},
+      {"min_torso_points", "", "fewest torso points for a fit", &min_torso_points},
+      {"torso_with_shoulder_areas", "", "the chosen shoulder areas' points join the torso fit", &torso_with_shoulder_areas},
+      {"arms", "", "fit upper-arm and forearm ellipsoids (elbows, wrists)", &arms},
+      {"arm_torso_exclusion", "", "arm points lie beyond the torso ellipsoid scaled by this", &arm_torso_exclusion},
+      {"arm_margin_h", "fraction of H", "arm points within the part's length plus this of its joint", &arm_margin_h},
+      {"arm_radius_h", "fraction of H", "arm ellipsoids' start: their radius", &arm_radius_h},
+      {"arm_sample_px", "px", "arm points every this many pixels", &arm_sample_px},
+      {"min_arm_points", "", "fewest points for an arm part's fit", &min_arm_points},
+      {"max_missed_frames", "frames", "frames of predicted shoulders before a user is not reported", &max_missed_frames},
+      {"face_memory_frames", "frames", "a face track stays a face through this many frames classified otherwise",
+       &face_memory_frames},
+  };
+  common::AppendOptionFields("silhouette.",
+                             {{"depth_band_m", "m", "user pixels within this of the face's depth", &silhouette.depth_band_m},
+                              {"max_depth_step_m", "m", "neighbours join within this depth step (plus the z^2 term)",
+                               &silhouette.max_depth_step_m},
+                              {"depth_step_per_m2", "m/m^2", "depth step's growth with z^2", &silhouette.depth_step_per_m2},
+                              {"knot_spacing_face_widths", "face widths", "spline knot spacing",
+                               &silhouette.knot_spacing_face_widths},
+                              {"min_knot_spacing_px", "px", "smallest spline knot spacing", &silhouette.min_knot_spacing_px},
+                              {"min_area_px", "px", "fewest pixels for a silhouette", &silhouette.min_area_px}},
+                             &f);
+  common::AppendOptionFields(
+      "shoulders.",
+      {{"neck_max_beside_h", "fraction of H", "neck within this sideways of the face", &shoulders.neck_max_beside_h},
+       {"neck_max_below_h", "fraction of H", "neck within this below the face centre", &shoulders.neck_max_below_h},
+       {"shoulder_max_beside_h", "fraction of H", "shoulder points within this sideways of the face",
+        &shoulders.shoulder_max_beside_h},
+       {"shoulder_max_above_h", "fraction of H", "shoulder points from this above the face centre",
+        &shoulders.shoulder_max_above_h},
+       {"shoulder_max_below_h", "fraction of H", "shoulder points to this below the face centre",
+        &shoulders.shoulder_max_below_h},
+       {"acromial_min_curvature", "face widths^-1", "acromial points' convexity at least", &shoulders.acromial_min_curvature},
+       {"axillary_min_curvature", "face widths^-1", "axillary points' concavity at least", &shoulders.axillary_min_curvature},
+       {"face_area_scale", "", "face ellipse scale of the tangent and normal tests", &shoulders.face_area_scale},
+       {"shoulder_area_radius_h", "fraction of H", "2D shoulder area's radius", &shoulders.shoulder_area_radius_h},
+       {"armpit_to_joint_h", "fraction of H", "shoulder area's centre from an axillary point", &shoulders.armpit_to_joint_h},
+       {"pixel_stride", "px", "shoulder area points every this many pixels", &shoulders.pixel_stride},
+       {"min_area_points", "", "fewest points for a shoulder sphere", &shoulders.min_area_points},
+       {"min_sphere_radius_h", "fraction of H", "shoulder sphere's smallest radius", &shoulders.min_sphere_radius_h},
+       {"max_sphere_radius_h", "fraction of H", "shoulder sphere's largest radius", &shoulders.max_sphere_radius_h}},
+      &f);
+  common::AppendOptionFields(
+      "pairs.",
+      {{"torso_width_h", "fraction of H", "expected shoulder-to-shoulder width (paper: about 0.25)", &pairs.torso_width_h},
+       {"face_to_shoulders_h", "fraction of H", "expected face centroid to shoulder midpoint (paper: about 0.18)",
+        &pairs.face_to_shoulders_h},
+       {"width_sigma_h", "fraction of H", "width criterion's sigma", &pairs.width_sigma_h},
+       {"face_distance_sigma_h", "fraction of H", "face distance criterion's sigma", &pairs.face_distance_sigma_h},
+       {"min_score", "", "lowest pair score", &pairs.min_score}},
+      &f);
+  common::AppendOptionFields(
+      "filter.",
+      {{"acceleration_sigma_mps2", "m/s^2", "EKF's white acceleration noise", &filter.acceleration_sigma_mps2},
+       {"pixel_sigma_px", "px", "EKF's measured pixel noise", &filter.pixel_sigma_px},
+       {"depth_sigma_m", "m", "EKF's measured depth noise at 0 m", &filter.depth_sigma_m},
+       {"depth_sigma_per_m2", "m/m^2", "EKF's depth noise growth with z^2", &filter.depth_sigma_per_m2},
+       {"gate_chi2", "", "EKF's gate on the squared Mahalanobis distance", &filter.gate_chi2},
+       {"initial_velocity_sigma_mps", "m/s", "EKF's first velocity uncertainty", &filter.initial_velocity_sigma_mps}},
+      &f);
+  for (auto [prefix, fit] : {std::pair{"torso_fit.", &torso_fit}, std::pair{"arm_fit.", &arm_fit}}) {
+    common::AppendOptionFields(
+        prefix,
+        {{"max_iterations", "", "sweeps over the 9 parameters", &fit->max_iterations},
+         {"centre_step_m", "m", "first centre step", &fit->centre_step_m},
+         {"rotation_step_rad", "rad", "first rotation step", &fit->rotation_step_rad},
+         {"axis_step_m", "m", "first semi-axis step", &fit->axis_step_m},
+         {"step_factor", "", "a step grows by this on success, shrinks by it on failure", &fit->step_factor},
+         {"min_step_fraction", "", "converged when every step is below its first times this", &fit->min_step_fraction},
+         {"relative_tolerance", "", "converged when a sweep gains less than this of the cost", &fit->relative_tolerance},
+         {"min_axis_scale", "", "semi-axes at least this of the start's", &fit->min_axis_scale},
+         {"max_axis_scale", "", "semi-axes at most this of the start's", &fit->max_axis_scale}},
+        &f);
+  }
+  common::AppendOptionFields("skin.", skin.Fields(), &f);
+  return f;
+}
+
+TorsoTracker::TorsoTracker(const Options& options)
+    : options_(options),
+      skin_(options.skin),
+      silhouettes_(options.silhouette),
+      detector_(options.shoulders) {}
+
+const Silhouette& TorsoTracker::last_silhouette() const {
+  static const Silhouette kNone;
+  return last_silhouette_ ? *last_silhouette_ : kNone;
+}
+
+const ShoulderDetection& TorsoTracker::last_detection() const {
+  static const ShoulderDetection kNone;
+  return last_detection_ ? *last_detection_ : kNone;
+}
+
+void TorsoTracker::Reset(const std::vector<cv::Mat>& empty_frames) {
+  skin_.Reset(empty_frames);
+  users_.clear();
+  face_frames_.clear();
+  results_.clear();
+  frame_ = 0;
+  last_silhouette_ = nullptr;
+  last_detection_ = nullptr;
+}
+
+const std::vector<UserResult>& TorsoTracker::Process(double time_s, const cv::Mat& bgr, const cv::Mat& depth_m,
+                                                     const common::PinholeCamera& camera,
+                                                     const Eigen::Isometry3d& T_world_camera) {
+  ++frame_;
+  results_.clear();
+  rays_.Update(camera);
+  intrinsics_ = {camera.fx_px, camera.fy_px, camera.cx_px, camera.cy_px};
+  const skin_tracker::SkinFrame& frame = skin_.Process(time_s, bgr);
+  blobs_ = &frame.blobs;
+  for (const skin_tracker::ClassifiedBlob& b : frame.blobs) {
+    if (b.blob_class == common::BlobClass::kFace) face_frames_[b.track_id] = frame_;
+  }
+  for (const skin_tracker::ClassifiedBlob& b : frame.blobs) {
+    if (b.blob_class == common::BlobClass::kObject) continue;
+    const auto seen = face_frames_.find(b.track_id);
+    if (seen == face_frames_.end() || frame_ - seen->second > options_.face_memory_frames) continue;
+    User& user = users_.try_emplace(b.track_id, options_.filter, intrinsics_).first->second;
+    user.last_seen_frame = frame_;
+    UserResult& out = results_.emplace_back();
+    out.track_id = b.track_id;
+    ProcessUser(time_s, b, depth_m, T_world_camera, &user, &out);
+  }
+  // Forget users whose face has been gone for a while (a new track id comes back anyway).
+  for (auto it = users_.begin(); it != users_.end();) {
+    it = frame_ - it->second.last_seen_frame > 4 * options_.face_memory_frames + 1 ? users_.erase(it) : std::next(it);
+  }
+  for (auto it = face_frames_.begin(); it != face_frames_.end();) {
+    it = frame_ - it->second > 4 * options_.face_memory_frames + 1 ? face_frames_.erase(it) : std::next(it);
+  }
+  return results_;
+}
+
+void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob& face_blob, const cv::Mat& depth_m,
+                               const Eigen::Isometry3d& T_world_camera, User* user, UserResult* out) {
+  auto fail = [&](common::Failure why, const std::string& detail) {
+    out->ok = false;
+    out->failure = why;
+    out->detail = detail;
+  };
+  for (int s = 0; s < 2; ++s) out->shoulder_world_m[s] = out->elbow_world_m[s] = out->wrist_world_m[s] = kNaNPoint;
+  const FaceArea face{face_blob.mean_px, face_blob.shape_cov_px2};
+  out->face_px = face.centre_px;
+  const double face_width_px = std::max(4.0, face.WidthPx());
+  const int fx = static_cast<int>(std::lround(face.centre_px.x())), fy = static_cast<int>(std::lround(face.centre_px.y()));
+  if (fx < 0 || fy < 0 || fx >= depth_m.cols || fy >= depth_m.rows) {
+    fail(common::Failure::kNoPersonFound, "face centre outside the depth image");
+    return;
+  }
+  std::vector<float> depths;
+  const double z_face = MedianDepth(depth_m, fx, fy, std::max(1, static_cast<int>(face_width_px / 4.0)), &depths);
+  if (!(z_face > 0.0)) {
+    fail(common::Failure::kTooFewPoints, "no depth at the face");
+    return;
+  }
+  const Eigen::Vector3d face_m = rays_.Point(fx, fy, z_face);
+  const Eigen::Matrix3d R_wc = T_world_camera.linear();
+  const Eigen::Vector3d up_m = R_wc.transpose() * Eigen::Vector3d::UnitY();
+
+  // The user's height from the face, held once the track's first frames have given it.
+  if (!user->height_fixed) {
+    const double h = (T_world_camera * face_m).y() / options_.face_height_fraction;
+    if (h >= options_.min_height_m && h <= options_.max_height_m) user->height_samples.push_back(h);
+    if (user->height_samples.empty()) {
+      fail(common::Failure::kNoPersonFound, "face at a height no standing user's is (" + std::to_string(h) + " m stature)");
+      return;
+    }
+    std::vector<double> sorted = user->height_samples;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
+    user->height_m = sorted[sorted.size() / 2];
+    user->height_fixed = static_cast<int>(user->height_samples.size()) >= options_.height_frames;
+  }
+  const double H = user->height_m;
+  out->height_m = H;
+  const UserScale scale{intrinsics_.fx / z_face, H};
+
+  const cv::Rect window(static_cast<int>(face.centre_px.x() - scale.Px(options_.window_half_width_h)),
+                        static_cast<int>(face.centre_px.y() - scale.Px(options_.window_above_h)),
+                        static_cast<int>(2.0 * scale.Px(options_.window_half_width_h)) + 1,
+                        static_cast<int>(scale.Px(options_.window_above_h) + scale.Px(options_.window_below_h)) + 1);
+  const Silhouette& silhouette = silhouettes_.Extract(depth_m, face.centre_px, z_face, window, face_width_px);
+  last_silhouette_ = &silhouette;
+  const ShoulderDetection* detection = nullptr;
+  ShoulderPair pair;
+  if (silhouette.ok) {
+    detection = &detector_.Detect(silhouette, face, scale, depth_m, rays_);
+    last_detection_ = detection;
+    out->shoulder_candidates = static_cast<int>(detection->candidates.size());
+    // A tracked user's filters first admit the candidates within their gates: the pair is
+    // chosen among those, and among all only when no gated pair scores.
+    const bool tracking = user->shoulder[0].initialised() && user->missed <= options_.max_missed_frames;
+    if (tracking) {
+      gated_.assign(detection->candidates.size(), false);
+      for (std::size_t k = 0; k < detection->candidates.size(); ++k) {
+        const ShoulderCandidate& c = detection->candidates[k];
+        ShoulderFilter predicted = user->shoulder[c.image_side < 0 ? 1 : 0];
+        predicted.Predict(time_s);
+        gated_[k] = predicted.Mahalanobis2(c.sphere.centre_m) <= options_.filter.gate_chi2;
+      }
+      pair = ChoosePair(detection->candidates, face_m, H, options_.pairs, &gated_);
+    }
+    if (!pair.found) pair = ChoosePair(detection->candidates, face_m, H, options_.pairs);
+    out->pair = pair;
+  }
+
+  // The EKFs: measured with the chosen pair, else predicted.
+  bool measured = false;
+  const bool lost = !user->shoulder[0].initialised() || user->missed > options_.max_missed_frames;
+  if (pair.found) {
+    const Eigen::Vector3d left = detection->candidates[static_cast<std::size_t>(pair.left)].sphere.centre_m;
+    const Eigen::Vector3d right = detection->candidates[static_cast<std::size_t>(pair.right)].sphere.centre_m;
+    if (lost) {
+      user->shoulder[0].Start(time_s, left);
+      user->shoulder[1].Start(time_s, right);
+      measured = true;
+    } else {
+      const bool l = user->shoulder[0].Update(time_s, left);
+      const bool r = user->shoulder[1].Update(time_s, right);
+      measured = l || r;
+    }
+  } else if (!lost) {
+    user->shoulder[0].Predict(time_s);
+    user->shoulder[1].Predict(time_s);
+  }
+  user->missed = measured ? 0 : user->missed + 1;
+  out->pair_measured = measured;
+  if (!user->shoulder[0].initialised() || user->missed > options_.max_missed_frames) {
+    if (!silhouette.ok) {
+      fail(common::Failure::kTooFewPoints, "silhouette: " + silhouette.failure);
+    } else {
+      fail(common::Failure::kNoPersonFound, "no shoulder pair among " + std::to_string(out->shoulder_candidates) +
+                                                " candidates (" + std::to_string(detection->points_tested) +
+                                                " outline points in the shoulder bounds)");
+    }
+    return;
+  }
+  if (!silhouette.ok) {
+    fail(common::Failure::kTooFewPoints, "silhouette: " + silhouette.failure);
+    return;
+  }
+
+  const Eigen::Vector3d left_m = user->shoulder[0].position_m();
+  const Eigen::Vector3d right_m = user->shoulder[1].position_m();
+  if (!FitTorso(right_m, left_m, up_m, H, depth_m, silhouette, measured && pair.found ? detection : nullptr, out)) return;
+
+  // Yaw, pitch and roll of the torso in the world.
+  const Ellipsoid& torso = out->torso;
+  Eigen::Vector3d forward = torso.Axis(2);
+  if (forward.dot(-torso.centre_m) < 0.0) forward = -forward;
+  Eigen::Vector3d up_axis = torso.Axis(1);
+  if (up_axis.dot(up_m) < 0.0) up_axis = -up_axis;
+  const Eigen::Vector3d forward_w = R_wc * forward, up_w = R_wc * up_axis;
+  const Eigen::Vector3d centre_w = T_world_camera * torso.centre_m;
+  const Eigen::Vector3d to_camera_w = T_world_camera.translation() - centre_w;
+  const double heading = std::atan2(forward_w.x(), forward_w.z());
+  out->torso_heading_world_rad = heading;
+  out->torso_yaw_rad = common::WrapAngle(heading - std::atan2(to_camera_w.x(), to_camera_w.z()));
+  const Eigen::Vector3d fh(std::sin(heading), 0.0, std::cos(heading));
+  const Eigen::Vector3d lh = Eigen::Vector3d::UnitY().cross(fh);  // the user's left, horizontal
+  out->torso_pitch_rad = std::atan2(up_w.dot(fh), up_w.y());
+  out->torso_roll_rad = std::atan2(-up_w.dot(lh), up_w.y());
+  out->shoulder_world_m[0] = T_world_camera * left_m;
+  out->shoulder_world_m[1] = T_world_camera * right_m;
+
+  if (options_.arms) {
+    // The user's hands among the skin tracker's blobs: classified hands that belong to this face.
+    for (int side = 0; side < 2; ++side) {
+      const common::BlobClass want = side == 0 ? common::BlobClass::kLeftHand : common::BlobClass::kRightHand;
+      std::optional<Eigen::Vector3d> hand_m;
+      for (const skin_tracker::ClassifiedBlob& b : *blobs_) {
+        if (b.blob_class != want || b.face_track_id != face_blob.track_id) continue;
+        const int hx = static_cast<int>(std::lround(b.centre_px.x())), hy = static_cast<int>(std::lround(b.centre_px.y()));
+        if (hx < 0 || hy < 0 || hx >= depth_m.cols || hy >= depth_m.rows) continue;
+        const double z = MedianDepth(depth_m, hx, hy, 2, &depths);
+        if (z > 0.0) hand_m = rays_.Point(hx, hy, z);
+      }
+      FitArm(side, side == 0 ? left_m : right_m, up_m, H, hand_m, face_m, depth_m, silhouette, torso, T_world_camera,
+             out);
+    }
+  }
+  out->ok = true;
+}
+
+bool TorsoTracker::FitTorso(const Eigen::Vector3d& right_m, const Eigen::Vector3d& left_m, const Eigen::Vector3d& up_m,
+                            double H, const cv::Mat& depth_m, const Silhouette& silhouette,
+                            const ShoulderDetection* measured_pair, UserResult* out) {
+  const Eigen::Vector3d lateral = (left_m - right_m).normalized();
+  const Eigen::Vector3d up = (up_m - up_m.dot(lateral) * lateral).normalized();
+  const Eigen::Vector3d forward = lateral.cross(up);
+  const Eigen::Vector3d mid = 0.5 * (left_m + right_m);
+  Ellipsoid start;
+  Eigen::Matrix3d Q;
+  Q << lateral, up, forward;
+  start.R = Q.transpose();
+  start.centre_m = mid - up * (options_.torso_centre_below_shoulders_h * H);
+  start.semi_axes_m = Eigen::Vector3d(options_.torso_half_width_h, options_.torso_half_length_h, options_.torso_half_depth_h) * H;
+
+  // The sampling quadrilateral in the image.
+  const double inset = options_.torso_sample_inset_h * H, length = options_.torso_sample_length_h * H;
+  const Eigen::Vector3d corners[4] = {right_m + lateral * inset, left_m - lateral * inset,
+                                      left_m - lateral * inset - up * length, right_m + lateral * inset - up * length};
+  Eigen::Vector2d quad[4];
+  for (int i = 0; i < 4; ++i) {
+    const std::optional<Eigen::Vector2d> p = rays_.camera().Project(corners[i]);
+    if (!p) {
+      out->failure = common::Failure::kTooFewPoints;
+      out->detail = "torso behind the camera";
+      return false;
+    }
+    quad[i] = *p;
+  }
+  Eigen::Vector2d lo = quad[0], hi = quad[0];
+  for (const Eigen::Vector2d& q : quad) {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  const int step = options_.torso_sample_px;
+  const int x0 = std::max(0, static_cast<int>(std::floor(lo.x()))), y0 = std::max(0, static_cast<int>(std::floor(lo.y())));
+  const int x1 = std::min(depth_m.cols - 1, static_cast<int>(std::ceil(hi.x())));
+  const int y1 = std::min(depth_m.rows - 1, static_cast<int>(std::ceil(hi.y())));
+  const int gw = x1 >= x0 ? (x1 - x0) / step + 1 : 0, gh = y1 >= y0 ? (y1 - y0) / step + 1 : 0;
+  grid_.assign(static_cast<std::size_t>(gw) * static_cast<std::size_t>(gh), -1);
+  std::vector<float> grid_z(grid_.size(), 0.0f);
+  const std::optional<Eigen::Vector2d> chest = rays_.camera().Project(mid - up * (0.08 * H));
+  int seed = -1;
+  double seed_d2 = std::numeric_limits<double>::infinity();
+  for (int gy = 0; gy < gh; ++gy) {
+    for (int gx = 0; gx < gw; ++gx) {
+      const int x = x0 + gx * step, y = y0 + gy * step;
+      if (!silhouette.mask.at<std::uint8_t>(y, x) || !InsideConvexQuad(quad, Eigen::Vector2d(x, y))) continue;
+      const float z = depth_m.at<float>(y, x);
+      if (!(z > 0.0f)) continue;
+      const int g = gy * gw + gx;
+      grid_[static_cast<std::size_t>(g)] = 0;  // a sample, not yet reached
+      grid_z[static_cast<std::size_t>(g)] = z;
+      if (chest) {
+        const double d2 = (Eigen::Vector2d(x, y) - *chest).squaredNorm();
+        if (d2 < seed_d2) {
+          seed_d2 = d2;
+          seed = g;
+        }
+      }
+    }
+  }
+  // The samples connected to the chest in the image and in depth.
+  points_.clear();
+  if (seed >= 0) {
+    stack_.assign(1, seed);
+    grid_[static_cast<std::size_t>(seed)] = 1;
+    const double step_scale = std::max(1.0, 0.5 * step);
+    while (!stack_.empty()) {
+      const int g = stack_.back();
+      stack_.pop_back();
+      const int gx = g % gw, gy = g / gw;
+      const float z = grid_z[static_cast<std::size_t>(g)];
+      points_.push_back(rays_.Point(x0 + gx * step, y0 + gy * step, z));
+      const double max_dz =
+          (options_.silhouette.max_depth_step_m + options_.silhouette.depth_step_per_m2 * z * z) * step_scale;
+      const int nx[4] = {gx - 1, gx + 1, gx, gx}, ny[4] = {gy, gy, gy - 1, gy + 1};
+      for (int k = 0; k < 4; ++k) {
+        if (nx[k] < 0 || ny[k] < 0 || nx[k] >= gw || ny[k] >= gh) continue;
+        const int n = ny[k] * gw + nx[k];
+        if (grid_[static_cast<std::size_t>(n)] != 0) continue;
+        if (std::abs(grid_z[static_cast<std::size_t>(n)] - z) > max_dz) continue;
+        grid_[static_cast<std::size_t>(n)] = 1;
+        stack_.push_back(n);
+      }
+    }
+  }
+  out->torso_points = static_cast<int>(points_.size());
+  if (out->torso_points < options_.min_torso_points) {
+    out->failure = common::Failure::kTooFewPoints;
+    out->detail = std::to_string(out->torso_points) + " torso points < min_torso_points " +
+                  std::to_string(options_.min_torso_points);
+    return false;
+  }
+  if (measured_pair && options_.torso_with_shoulder_areas) {
+    for (const int k : {out->pair.left, out->pair.right}) {
+      const ShoulderCandidate& c = measured_pair->candidates[static_cast<std::size_t>(k)];
+      const auto begin = measured_pair->area_points_m.begin() + c.first_point;
+      points_.insert(points_.end(), begin, begin + c.area_points);
+    }
+  }
+  torso_points_.assign(points_.begin(), points_.end());
+  out->torso_fit = FitEllipsoid(points_, start, options_.torso_fit);
+  out->torso = out->torso_fit.ellipsoid;
+  return true;
+}
+
+void TorsoTracker::FitArm(int side, const Eigen::Vector3d& shoulder_m, const Eigen::Vector3d& up_m, double H,
+                          const std::optional<Eigen::Vector3d>& hand_m, const Eigen::Vector3d& face_m,
+                          const cv::Mat& depth_m, const Silhouette& silhouette, const Ellipsoid& torso,
+                          const Eigen::Isometry3d& T_world_camera, UserResult* out) {
+  common::Anthropometry body;
+  body.height_m = H;
+  const common::SegmentLengths lengths = body.Lengths();
+  const double margin = options_.arm_margin_h * H, radius = options_.arm_radius_h * H;
+  const double exclusion2 = options_.arm_torso_exclusion * options_.arm_torso_exclusion;
+  // The head: a sphere about the face, pushed back from it by a head radius.
+  const double head_radius = 0.5 * lengths.head_m * 1.15;
+  const Eigen::Vector3d head_centre = face_m + face_m.normalized() * (0.6 * head_radius);
+  const int step = options_.arm_sample_px;
+
+  // The user's points within `reach` of `from`, beyond the torso and the head and the parts
+  // in `excluded`.
+  auto gather = [&](const Eigen::Vector3d& from, double reach, const Ellipsoid* excluded) {
+    points_.clear();
+    const double z = from.z();
+    if (!(z > 0.0)) return;
+    const std::optional<Eigen::Vector2d> c = rays_.camera().Project(from);
+    if (!c) return;
+    const double r_px = reach * intrinsics_.fx / std::max(0.3, z - reach);
+    const int x0 = std::max(0, static_cast<int>(c->x() - r_px)), x1 = std::min(depth_m.cols - 1, static_cast<int>(c->x() + r_px));
+    const int y0 = std::max(0, static_cast<int>(c->y() - r_px)), y1 = std::min(depth_m.rows - 1, static_cast<int>(c->y() + r_px));
+    for (int y = y0; y <= y1; y += step) {
+      for (int x = x0; x <= x1; x += step) {
+        if (!silhouette.mask.at<std::uint8_t>(y, x)) continue;
+        const float d = depth_m.at<float>(y, x);
+        if (!(d > 0.0f)) continue;
+        const Eigen::Vector3d p = rays_.Point(x, y, d);
+        if ((p - from).norm() > reach || torso.K(p) < exclusion2 || (p - head_centre).norm() < head_radius) continue;
+        if (excluded && excluded->K(p) < exclusion2) continue;
+        points_.push_back(p);
+      }
+    }
+  };
+  // Fits a limb part hanging from `from` of the given length, its start along `direction`
+  // (unit); returns the far end, or nullopt.
+  auto fit_part = [&](const Eigen::Vector3d& from, double length, const Eigen::Vector3d& direction,
+                      Ellipsoid* fitted) -> std::optional<Eigen::Vector3d> {
+    Ellipsoid start;
+    const Eigen::Matrix3d Q = BasisAlong(direction, up_m);
+    start.R = Q.transpose();
+    start.centre_m = from + direction * (0.5 * length);
+    start.semi_axes_m = Eigen::Vector3d(0.5 * length, radius, radius);
+    const EllipsoidFitSummary fit = FitEllipsoid(points_, start, options_.arm_fit);
+    if (!fit.Usable()) return std::nullopt;
+    *fitted = fit.ellipsoid;
+    Eigen::Vector3d axis = fitted->Axis(0);
+    if (axis.dot(fitted->centre_m - from) < 0.0) axis = -axis;
+    return Eigen::Vector3d(fitted->centre_m + axis * fitted->semi_axes_m.x());
+  };
+  auto mean_direction = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& fallback) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d& p : points_) sum += p - from;
+    return sum.norm() > 1e-9 ? Eigen::Vector3d(sum.normalized()) : fallback;
+  };
+
+  gather(shoulder_m, lengths.upper_arm_m + margin, nullptr);
+  if (static_cast<int>(points_.size()) < options_.min_arm_points) return;
+  Eigen::Vector3d toward = -up_m;
+  if (hand_m && (*hand_m - shoulder_m).norm() > 1e-6) toward = (*hand_m - shoulder_m).normalized();
+  Ellipsoid upper;
+  const std::optional<Eigen::Vector3d> elbow = fit_part(shoulder_m, lengths.upper_arm_m, mean_direction(shoulder_m, toward), &upper);
+  if (!elbow) return;
+  out->elbow_world_m[side] = T_world_camera * *elbow;
+
+  gather(*elbow, lengths.forearm_m + margin, &upper);
+  if (static_cast<int>(points_.size()) < options_.min_arm_points) return;
+  Eigen::Vector3d forearm_dir = (*elbow - shoulder_m).normalized();
+  if (hand_m && (*hand_m - *elbow).norm() > 1e-6) forearm_dir = (*hand_m - *elbow).normalized();
+  Ellipsoid forearm;
+  const std::optional<Eigen::Vector3d> wrist =
+      fit_part(*elbow, lengths.forearm_m, hand_m ? forearm_dir : mean_direction(*elbow, forearm_dir), &forearm);
+  if (wrist) out->wrist_world_m[side] = T_world_camera * *wrist;
+}
+
+TorsoRgbdEstimator::TorsoRgbdEstimator(const Options& options) : DescribedEstimator(options) {}
+
+void TorsoRgbdEstimator::Reset(const common::Background& background) {
+  trackers_.clear();
+  empty_frames_ = skin_tracker::EmptyColourFrames(background);
+}
+
+common::Estimate TorsoRgbdEstimator::Process(const common::Observation& observation) {
+  common::Estimate estimate;
+  if (trackers_.size() != observation.cameras.size()) {
+    trackers_.clear();
+    trackers_.reserve(observation.cameras.size());
+    for (std::size_t k = 0; k < observation.cameras.size(); ++k) {
+      trackers_.emplace_back(options_);
+      trackers_.back().Reset(k < empty_frames_.size() ? empty_frames_[k] : std::vector<cv::Mat>{});
+    }
+  }
+  int rgbd_cameras = 0;
+  const UserResult* first_failure = nullptr;
+  for (std::size_t k = 0; k < observation.cameras.size(); ++k) {
+    const common::CameraObservation& camera = observation.cameras[k];
+    if (camera.bgr.empty() || !camera.HasDepth() || camera.IsFisheye()) continue;
+    if (camera.bgr.type() != CV_8UC3 || camera.depth_m.type() != CV_32F || camera.bgr.size() != camera.depth_m.size()) {
+      estimate.Fail(common::Failure::kBadInput, "camera '" + camera.name +
+                                                    "': need CV_8UC3 colour and CV_32F depth of the same size");
+      return estimate;
+    }
+    ++rgbd_cameras;
+    const std::vector<UserResult>& users = trackers_[k].Process(
+        observation.time_s, camera.bgr, camera.depth_m, std::get<common::PinholeCamera>(camera.model), camera.T_world_camera);
+    for (const UserResult& u : users) {
+      if (!u.ok) {
+        if (!first_failure) first_failure = &u;
+        continue;
+      }
+      common::PersonEstimate& person = estimate.AddPerson(static_cast<int>(k), u.track_id);
+      person.torso_yaw_rad = u.torso_yaw_rad;
+      person.head_px = u.face_px;
+      std::array<Eigen::Vector3d, common::kNumJoints> joints;
+      joints.fill(kNaNPoint);
+      using common::Index;
+      using common::Joint;
+      joints[Index(Joint::kLShoulder)] = u.shoulder_world_m[0];
+      joints[Index(Joint::kRShoulder)] = u.shoulder_world_m[1];
+      joints[Index(Joint::kLElbow)] = u.elbow_world_m[0];
+      joints[Index(Joint::kRElbow)] = u.elbow_world_m[1];
+      joints[Index(Joint::kLWrist)] = u.wrist_world_m[0];
+      joints[Index(Joint::kRWrist)] = u.wrist_world_m[1];
+      person.joints_world_m = joints;
+      person.extra = {{"torso_pitch_deg", common::RadToDeg(u.torso_pitch_rad)},
+                      {"torso_roll_deg", common::RadToDeg(u.torso_roll_rad)},
+                      {"torso_heading_world_deg", common::RadToDeg(u.torso_heading_world_rad)},
+                      {"torso_semi_axis_a_m", u.torso.semi_axes_m.x()},
+                      {"torso_semi_axis_b_m", u.torso.semi_axes_m.y()},
+                      {"torso_semi_axis_c_m", u.torso.semi_axes_m.z()},
+                      {"torso_fit_rms_m", u.torso_fit.rms_m},
+                      {"torso_fit_iterations", static_cast<double>(u.torso_fit.iterations)},
+                      {"stature_m", u.height_m}};
+    }
+  }
+  if (rgbd_cameras == 0) {
+    estimate.Fail(common::Failure::kMissingInput, "no pinhole camera gives both colour and depth");
+  } else if (!estimate.people.empty()) {
+    estimate.valid = true;
+  } else if (first_failure) {
+    estimate.Fail(first_failure->failure, "face " + std::to_string(first_failure->track_id) + ": " + first_failure->detail);
+  } else {
+    estimate.Fail(common::Failure::kNoPersonFound, "no face among the skin tracker's blobs");
+  }
+  return estimate;
+}
+
+}  // namespace posebench::torso_rgbd

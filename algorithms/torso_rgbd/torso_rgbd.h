@@ -1,0 +1,234 @@
+// Paper 000: model-based 3D torso pose from RGB-D with no initialisation phase (with the torso
+// section of paper 002, II-E). Per tracked face, independently for every user in view:
+//
+//  1. Faces come from paper 002's skin tracker (algorithms/skin_tracker, the library
+//     SkinTracker, one per colour camera, its background learnt from the camera's empty-scene
+//     frames): its blobs classified as faces (section 2.1).
+//  2. The user's height H from the face, "assuming that the user is entering the scene in
+//     upright position": the face centroid's height above the floor over face_height_fraction,
+//     the median of the track's first height_frames frames, then held.
+//  3. Agent segmentation (silhouette.h): depth thresholding and connected components seeded at
+//     the face centroid, the outline refined by a cubic spline.
+//  4. Shoulders (shoulders.h): curvature analysis (neck, acromial and axillary points), paper
+//     002's tangent-line and normal tests against the face, the 2D shoulder areas, their 3D
+//     points and bounded least-squares spheres; the pair that best fits the anthropometry.
+//  5. Each shoulder followed by an extended Kalman filter (shoulder_filter.h).
+//  6. The torso (primitives.h): points sampled below the shoulders, kept when they are the
+//     user's and connected to the chest in the image and in depth; an ellipsoid fitted to them
+//     by the ray pseudo-distance and the adaptive-step search, from the strong initial guess
+//     the shoulders and H give. Its forward axis gives the torso yaw relative to the camera.
+//  7. The arms ("towards arm tracking"): upper-arm and forearm ellipsoids fitted the same way
+//     to the user's points beyond each shoulder, outside the torso's ellipsoid, steered by the
+//     user's hand blob from the skin tracker; their far ends are the elbow and the wrist.
+//
+// Output per user: a person with the face's track id, torso_yaw_rad, joints_world_m (the
+// shoulders, elbows and wrists it found; the other joints NaN: not given), head_px (the face
+// centre) and, in `extra`, the torso ellipsoid's full orientation and size. A user whose frame
+// fails is not reported and the frame's failure names the first one's reason.
+//
+// Frames: the camera's OpenCV frame (x right, y down, z forward) inside; the world frame (+Y up,
+// floor Y = 0) through the observation's T_world_camera for heights and for the outputs.
+// Metres, radians.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include "algorithms/common/estimator.h"
+#include "algorithms/skin_tracker/skin_tracker.h"
+#include "algorithms/torso_rgbd/camera_rays.h"
+#include "algorithms/torso_rgbd/primitives.h"
+#include "algorithms/torso_rgbd/shoulder_filter.h"
+#include "algorithms/torso_rgbd/shoulders.h"
+#include "algorithms/torso_rgbd/silhouette.h"
+
+namespace posebench::torso_rgbd {
+
+/// Set by name as torso_rgbd.NAME (`posebench run --set`, a suite's options); the skin
+/// tracker's as torso_rgbd.skin.NAME.
+struct Options {
+  skin_tracker::Options skin;
+  SilhouetteOptions silhouette;
+  ShoulderDetectionOptions shoulders;
+  PairScoringOptions pairs;
+  ShoulderFilterOptions filter;
+  /// The torso's fit: rotation steps start small, since the shoulders' start is good to a
+  /// few degrees and a torso is not an ellipsoid (larger first steps trade yaw for shape).
+  EllipsoidFitOptions torso_fit = [] {
+    EllipsoidFitOptions o;
+    o.rotation_step_rad = 0.02;
+    return o;
+  }();
+  EllipsoidFitOptions arm_fit;
+
+  /// The face centroid's height above the floor as a fraction of stature H (the middle of the
+  /// face, between chin at 0.87 H and brow at 0.95 H in Drillis-Contini's proportions).
+  double face_height_fraction = 0.91;
+  /// H is the median of the per-frame estimates of a face track's first height_frames frames.
+  int height_frames = 10;
+  /// Heights outside [min_height_m, max_height_m] are not a standing user's (a seated one, a
+  /// face that is a hand): the user is not estimated until one in range is seen. Metres.
+  double min_height_m = 1.2;
+  double max_height_m = 2.2;
+  /// The image window the silhouette is searched in, around the face: half_width_h of H to
+  /// each side, above_h above and below_h below the face centre (the upper body with the arms
+  /// raised; not the legs nor the floor). Fractions of H.
+  double window_half_width_h = 0.6;
+  double window_above_h = 0.5;
+  double window_below_h = 0.5;
+
+  /// The torso ellipsoid's start: semi-axes (half width, half length, half depth) and its
+  /// centre below the shoulders' midpoint. Fractions of H (the avatar's chest: 0.35 H wide,
+  /// 0.13 H deep; shoulders to hips 0.29 H).
+  double torso_half_width_h = 0.095;
+  double torso_half_length_h = 0.17;
+  double torso_half_depth_h = 0.065;
+  double torso_centre_below_shoulders_h = 0.14;
+  /// Torso points: sampled every torso_sample_px pixels in the image quadrilateral from the
+  /// shoulders (brought torso_sample_inset_h of H inwards, off the arms) down
+  /// torso_sample_length_h of H; kept when they are the user's and connected to the chest
+  /// through neighbours whose depths step by at most the silhouette's step.
+  double torso_sample_length_h = 0.24;
+  double torso_sample_inset_h = 0.03;
+  int torso_sample_px = 4;
+  /// Fewest torso points for a fit.
+  int min_torso_points = 30;
+  /// The chosen pair's shoulder areas join the torso points (when the pair was measured this
+  /// frame): the upper torso's surface out to the acromia, which holds the ellipsoid's width
+  /// and yaw where the chest alone is too flat to.
+  bool torso_with_shoulder_areas = true;
+
+  /// Arms (upper arm and forearm ellipsoids, elbows and wrists).
+  bool arms = true;
+  /// An arm part's points are the user's, beyond the torso ellipsoid scaled by this (K above
+  /// its square), within its length (plus a margin of arm_margin_h of H) of the joint it hangs
+  /// from; the parts' semi-axes start at half their Drillis-Contini length and arm_radius_h of H.
+  double arm_torso_exclusion = 1.15;
+  double arm_margin_h = 0.03;
+  double arm_radius_h = 0.025;
+  int arm_sample_px = 3;
+  int min_arm_points = 15;
+
+  /// Frames a user's shoulders are predicted without a measured pair before the user is no
+  /// longer reported (the EKF carries a shoulder through a few frames of occlusion).
+  int max_missed_frames = 6;
+  /// A track classified as a face stays one through this many frames the skin tracker
+  /// classifies otherwise (a face turned to the side shows less of its shape).
+  int face_memory_frames = 30;
+
+  bool IsValid(std::string* error) const;
+  std::vector<common::OptionField> Fields();
+};
+
+/// What the tracker found for one user (face track) in a frame.
+struct UserResult {
+  int track_id = 0;  ///< the skin tracker's face track id
+  bool ok = false;
+  common::Failure failure = common::Failure::kUnspecified;
+  std::string detail;  ///< why not ok
+  Eigen::Vector2d face_px = Eigen::Vector2d::Zero();
+  double height_m = 0.0;
+  /// Torso yaw relative to the camera (PersonEstimate's convention). Radians.
+  double torso_yaw_rad = 0.0;
+  /// The fitted torso, camera frame; its axes: 0 the user's right-to-left, 1 up, 2 forward.
+  Ellipsoid torso;
+  EllipsoidFitSummary torso_fit;
+  int torso_points = 0;
+  int shoulder_candidates = 0;
+  ShoulderPair pair;           ///< this frame's chosen pair (indices into the detection's candidates)
+  bool pair_measured = false;  ///< this frame's pair reached the filters (else predicted)
+  /// Joints in the world frame; NaN where not found (elbows and wrists need the arms).
+  Eigen::Vector3d shoulder_world_m[2];  ///< 0 the user's left, 1 right
+  Eigen::Vector3d elbow_world_m[2];
+  Eigen::Vector3d wrist_world_m[2];
+  /// The torso's orientation in the world: yaw (heading of its forward axis, about +Y from
+  /// +Z), pitch (forward lean, + towards the front) and roll (+ to the user's left), radians.
+  double torso_heading_world_rad = 0.0, torso_pitch_rad = 0.0, torso_roll_rad = 0.0;
+};
+
+/// One camera's tracker (the library). Not thread-safe.
+class TorsoTracker {
+ public:
+  explicit TorsoTracker(const Options& options);
+  /// A new sequence: the skin tracker learns its background from the camera's empty-scene
+  /// colour frames; every user is forgotten.
+  void Reset(const std::vector<cv::Mat>& empty_frames);
+  /// One RGB-D frame at time_s (seconds, increasing): bgr CV_8UC3, depth_m CV_32F registered
+  /// to it, the camera's intrinsics and T_world_camera. One result per face track seen.
+  const std::vector<UserResult>& Process(double time_s, const cv::Mat& bgr, const cv::Mat& depth_m,
+                                         const common::PinholeCamera& camera,
+                                         const Eigen::Isometry3d& T_world_camera);
+  const skin_tracker::SkinTracker& skin() const { return skin_; }
+  /// The last user's silhouette and shoulder detection (for tests and pictures); empty ones
+  /// before the first user.
+  const Silhouette& last_silhouette() const;
+  const ShoulderDetection& last_detection() const;
+  /// The last torso fit's points, camera frame, metres.
+  const std::vector<Eigen::Vector3d>& last_torso_points() const { return torso_points_; }
+
+ private:
+  struct User {
+    std::vector<double> height_samples;
+    double height_m = 0.0;
+    bool height_fixed = false;
+    ShoulderFilter shoulder[2];  ///< the user's 0 left, 1 right
+    int missed = 0;              ///< consecutive frames without a pair that reached the filters
+    int last_face_frame = -1;
+    int last_seen_frame = -1;
+    User(const ShoulderFilterOptions& o, const Intrinsics& k) : shoulder{ShoulderFilter(o, k), ShoulderFilter(o, k)} {}
+  };
+  void ProcessUser(double time_s, const skin_tracker::ClassifiedBlob& face, const cv::Mat& depth_m,
+                   const Eigen::Isometry3d& T_world_camera, User* user, UserResult* out);
+  bool FitTorso(const Eigen::Vector3d& right_m, const Eigen::Vector3d& left_m, const Eigen::Vector3d& up_m,
+                double height_m, const cv::Mat& depth_m, const Silhouette& silhouette,
+                const ShoulderDetection* measured_pair, UserResult* out);
+  void FitArm(int side, const Eigen::Vector3d& shoulder_m, const Eigen::Vector3d& up_m, double height_m,
+              const std::optional<Eigen::Vector3d>& hand_m, const Eigen::Vector3d& face_m, const cv::Mat& depth_m,
+              const Silhouette& silhouette,
+              const Ellipsoid& torso, const Eigen::Isometry3d& T_world_camera, UserResult* out);
+
+  Options options_;
+  skin_tracker::SkinTracker skin_;
+  SilhouetteExtractor silhouettes_;
+  ShoulderDetector detector_;
+  CameraRays rays_;
+  Intrinsics intrinsics_;
+  std::map<int, User> users_;
+  std::map<int, int> face_frames_;  ///< track id -> last frame it was classified a face
+  std::vector<UserResult> results_;
+  int frame_ = 0;
+  const Silhouette* last_silhouette_ = nullptr;
+  const ShoulderDetection* last_detection_ = nullptr;
+  const std::vector<skin_tracker::ClassifiedBlob>* blobs_ = nullptr;
+  std::vector<Eigen::Vector3d> points_, torso_points_;
+  std::vector<int> grid_, stack_;
+  std::vector<bool> gated_;
+};
+
+class TorsoRgbdEstimator final : public common::DescribedEstimator<TorsoRgbdEstimator, Options> {
+ public:
+  static constexpr common::EstimatorDescriptor kDescriptor{
+      .name = "torso_rgbd",
+      .description = "paper 000: torso yaw and shoulders from RGB-D with no initialisation (skin tracker's "
+                     "faces, depth silhouette, curvature shoulders, sphere fits, EKF, pseudo-distance "
+                     "ellipsoid), arm ellipsoids",
+      .paper = "000",
+      .needs = common::Input::kRgb | common::Input::kDepth | common::Input::kEmptyScene,
+      .gives = common::Output::kTorsoYaw | common::Output::kJoints,
+  };
+
+  explicit TorsoRgbdEstimator(const Options& options);
+  void Reset(const common::Background& background) override;
+  common::Estimate Process(const common::Observation& observation) override;
+
+ private:
+  std::vector<TorsoTracker> trackers_;  ///< one per camera, by index
+  std::vector<std::vector<cv::Mat>> empty_frames_;
+};
+
+}  // namespace posebench::torso_rgbd
