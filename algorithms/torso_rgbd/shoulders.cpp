@@ -33,12 +33,12 @@ bool FaceArea::LineIntersects(const Eigen::Vector2d& p, const Eigen::Vector2d& d
 double FaceArea::WidthPx() const { return 4.0 * std::sqrt(std::max(cov_px2(0, 0), 0.0)); }
 
 bool ShoulderDetectionOptions::IsValid(std::string* error) const {
-  if (!(neck_max_beside_h > 0.0) || !(neck_max_below_h > 0.0)) return Fail(error, "neck bounds must be > 0");
+  if (!(neck_max_beside_h > 0.0) || !(neck_max_below_h > 0.0)) return Fail(error, "neck_max_beside_h and neck_max_below_h must be > 0");
   if (!(shoulder_max_beside_h > 0.0) || !(shoulder_max_below_h > 0.0) || !(shoulder_max_above_h >= 0.0)) {
-    return Fail(error, "shoulder bounds must be > 0 (shoulder_max_above_h >= 0)");
+    return Fail(error, "shoulder_max_beside_h and shoulder_max_below_h must be > 0, shoulder_max_above_h >= 0");
   }
   if (!(acromial_min_curvature >= 0.0) || !(axillary_min_curvature >= 0.0)) {
-    return Fail(error, "curvature thresholds must be >= 0");
+    return Fail(error, "acromial_min_curvature and axillary_min_curvature must be >= 0");
   }
   if (!(face_area_scale > 0.0)) return Fail(error, "face_area_scale must be > 0");
   if (!(shoulder_area_radius_h > 0.0) || !(armpit_to_joint_h >= 0.0)) {
@@ -218,7 +218,7 @@ bool PairScoringOptions::IsValid(std::string* error) const {
   if (!(torso_width_h > 0.0) || !(face_to_shoulders_h > 0.0)) {
     return Fail(error, "torso_width_h and face_to_shoulders_h must be > 0");
   }
-  if (!(width_sigma_h > 0.0) || !(face_distance_sigma_h > 0.0)) return Fail(error, "sigmas must be > 0");
+  if (!(width_sigma_h > 0.0) || !(face_distance_sigma_h > 0.0)) return Fail(error, "width_sigma_h and face_distance_sigma_h must be > 0");
   if (!(min_score >= 0.0 && min_score <= 1.0)) return Fail(error, "min_score must be in [0, 1]");
   return true;
 }

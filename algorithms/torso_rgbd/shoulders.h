@@ -129,9 +129,11 @@ class ShoulderDetector {
 };
 
 struct PairScoringOptions {
-  /// The anthropometric criteria (paper 000: "approximately 0.25" and "approximately 0.18" of
-  /// the estimated height), fractions of H, and how far from them a pair may be (Gaussian
-  /// sigmas, fractions of H). Users tune the two ratios (`posebench sweep`).
+  /// The anthropometric criteria, fractions of H, and how far from them a pair may be
+  /// (Gaussian sigmas, fractions of H). The paper sets "approximately 0.25" and
+  /// "approximately 0.18" of the estimated height; the face ratio here is from a `posebench
+  /// sweep` over the avatar presets (the paper's face centroid and shoulder points differ from
+  /// the skin blob's centroid and the joint centres), which users repeat for their people.
   double torso_width_h = 0.25;
   double face_to_shoulders_h = 0.10;
   double width_sigma_h = 0.04;

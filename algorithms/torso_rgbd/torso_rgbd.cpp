@@ -86,8 +86,9 @@ bool Options::IsValid(std::string* error) const {
     return Fail(error, "window_half_width_h, window_above_h and window_below_h must be > 0");
   }
   if (!(torso_half_width_h > 0.0) || !(torso_half_length_h > 0.0) || !(torso_half_depth_h > 0.0)) {
-    return Fail(error, "torso semi-axes must be > 0");
+    return Fail(error, "torso_half_width_h, torso_half_length_h and torso_half_depth_h must be > 0");
   }
+  if (!(torso_centre_below_shoulders_h >= 0.0)) return Fail(error, "torso_centre_below_shoulders_h must be >= 0");
   if (!(torso_sample_length_h > 0.0) || !(torso_sample_inset_h >= 0.0)) {
     return Fail(error, "torso_sample_length_h must be > 0 and torso_sample_inset_h >= 0");
   }

@@ -112,12 +112,6 @@ TEST(TorsoRgbdOptionsTest, EveryRejectedFieldsMessageStartsWithItsStructsPrefix)
 }
 
 TEST(TorsoRgbdOptionsTest, EveryRejectedFieldIsNamedInItsMessage) {
-  GTEST_SKIP() << "Some IsValid messages name a group, not the field: shoulders.cpp "
-                  "ShoulderDetectionOptions::IsValid (\"neck bounds must be > 0\", \"shoulder bounds must be > 0 "
-                  "(shoulder_max_above_h >= 0)\", \"curvature thresholds must be >= 0\"), shoulders.cpp "
-                  "PairScoringOptions::IsValid (\"sigmas must be > 0\"), torso_rgbd.cpp Options::IsValid "
-                  "(\"torso semi-axes must be > 0\"). Fix: name the fields (e.g. \"neck_max_beside_h and "
-                  "neck_max_below_h must be > 0\").";
   // torso_rgbd's own fields (the skin tracker's are its own estimator's): set to -1 one at a
   // time, the message names the field that was refused.
   for (std::size_t k = 0; k < Options{}.Fields().size(); ++k) {
