@@ -93,11 +93,15 @@ enum class Failure : std::uint8_t {
   kNotConverged,       ///< "not converged": the iteration limit came before convergence
   kNoEstimate,         ///< "no estimate": nothing for the frame (an estimates file without its line)
   kOther,              ///< "other": an external method's own reason (its text is the detail)
+  /// "implausible": the method found an answer and its own consistency test refused it (a
+  /// torso that would have turned faster than a person can)
+  kImplausible,
 };
 inline constexpr Failure kAllFailures[] = {
     Failure::kUnspecified,        Failure::kMissingInput, Failure::kBadInput,
     Failure::kNoPersonFound,      Failure::kTooFewPoints, Failure::kOptimiserDiverged,
-    Failure::kNotConverged,       Failure::kNoEstimate,   Failure::kOther};
+    Failure::kNotConverged,       Failure::kNoEstimate,   Failure::kOther,
+    Failure::kImplausible};
 /// The stable lower-case phrase results count failures by ("no person found").
 const char* FailureName(Failure failure);
 /// "NAME" or "NAME (detail)": how results and reports show one frame's failure.

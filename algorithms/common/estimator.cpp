@@ -51,6 +51,7 @@ const char* FailureName(Failure failure) {
     case Failure::kNotConverged: return "not converged";
     case Failure::kNoEstimate: return "no estimate";
     case Failure::kOther: return "other";
+    case Failure::kImplausible: return "implausible";
   }
   return "unknown";
 }

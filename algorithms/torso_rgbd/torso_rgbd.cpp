@@ -99,6 +99,9 @@ bool Options::IsValid(std::string* error) const {
   if (!(arm_torso_exclusion >= 1.0) || !(arm_margin_h >= 0.0) || !(arm_radius_h > 0.0)) {
     return Fail(error, "need arm_torso_exclusion >= 1, arm_margin_h >= 0, arm_radius_h > 0");
   }
+  if (!(max_turn_rate_dps > 0.0) || !(turn_margin_deg >= 0.0)) {
+    return Fail(error, "max_turn_rate_dps must be > 0 and turn_margin_deg >= 0");
+  }
   if (max_missed_frames < 0 || face_memory_frames < 0) return Fail(error, "max_missed_frames and face_memory_frames must be >= 0");
   return true;
 }
@@ -128,6 +131,8 @@ std::vector<common::OptionField> Options::Fields() {
       {"arm_radius_h", "fraction of H", "arm ellipsoids' start: their radius", &arm_radius_h},
       {"arm_sample_px", "px", "arm points every this many pixels", &arm_sample_px},
       {"min_arm_points", "", "fewest points for an arm part's fit", &min_arm_points},
+      {"max_turn_rate_dps", "deg/s", "a torso yaw changing faster than this (plus the margin) is refused", &max_turn_rate_dps},
+      {"turn_margin_deg", "deg", "a torso yaw may always change by this much", &turn_margin_deg},
       {"max_missed_frames", "frames", "frames of predicted shoulders before a user is not reported", &max_missed_frames},
       {"face_memory_frames", "frames", "a face track stays a face through this many frames classified otherwise",
        &face_memory_frames},
@@ -382,6 +387,18 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
   out->torso_yaw_rad = common::WrapAngle(heading - std::atan2(to_camera_w.x(), to_camera_w.z()));
   const Eigen::Vector3d fh(std::sin(heading), 0.0, std::cos(heading));
   const Eigen::Vector3d lh = Eigen::Vector3d::UnitY().cross(fh);  // the user's left, horizontal
+  if (user->has_yaw) {
+    const double turned_deg = std::abs(common::RadToDeg(common::WrapAngle(out->torso_yaw_rad - user->last_yaw_rad)));
+    const double dt_s = time_s - user->last_yaw_time_s;
+    if (turned_deg > options_.turn_margin_deg + options_.max_turn_rate_dps * dt_s) {
+      fail(common::Failure::kImplausible, "torso turned " + std::to_string(static_cast<int>(turned_deg)) + " deg in " +
+                                              std::to_string(dt_s) + " s");
+      return;
+    }
+  }
+  user->has_yaw = true;
+  user->last_yaw_rad = out->torso_yaw_rad;
+  user->last_yaw_time_s = time_s;
   out->torso_pitch_rad = std::atan2(up_w.dot(fh), up_w.y());
   out->torso_roll_rad = std::atan2(-up_w.dot(lh), up_w.y());
   out->shoulder_world_m[0] = T_world_camera * left_m;
@@ -499,11 +516,32 @@ bool TorsoTracker::FitTorso(const Eigen::Vector3d& right_m, const Eigen::Vector3
                   std::to_string(options_.min_torso_points);
     return false;
   }
-  if (measured_pair && options_.torso_with_shoulder_areas) {
+  if (options_.torso_with_shoulder_areas && measured_pair) {
     for (const int k : {out->pair.left, out->pair.right}) {
       const ShoulderCandidate& c = measured_pair->candidates[static_cast<std::size_t>(k)];
       const auto begin = measured_pair->area_points_m.begin() + c.first_point;
       points_.insert(points_.end(), begin, begin + c.area_points);
+    }
+  } else if (options_.torso_with_shoulder_areas) {
+    // No pair measured this frame: the surface about each predicted shoulder joint, the user's
+    // pixels whose points lie within the shoulder area's radius plus the joint's of it.
+    const double reach = (options_.shoulders.shoulder_area_radius_h + options_.shoulders.max_sphere_radius_h) * H;
+    for (const Eigen::Vector3d& joint : {left_m, right_m}) {
+      const std::optional<Eigen::Vector2d> c = rays_.camera().Project(joint);
+      if (!c || !(joint.z() > reach)) continue;
+      const double r_px = reach * intrinsics_.fx / (joint.z() - reach);
+      const int stride = options_.shoulders.pixel_stride;
+      const int ax0 = std::max(0, static_cast<int>(c->x() - r_px)), ax1 = std::min(depth_m.cols - 1, static_cast<int>(c->x() + r_px));
+      const int ay0 = std::max(0, static_cast<int>(c->y() - r_px)), ay1 = std::min(depth_m.rows - 1, static_cast<int>(c->y() + r_px));
+      for (int y = ay0; y <= ay1; y += stride) {
+        for (int x = ax0; x <= ax1; x += stride) {
+          if (!silhouette.mask.at<std::uint8_t>(y, x)) continue;
+          const float z = depth_m.at<float>(y, x);
+          if (!(z > 0.0f)) continue;
+          const Eigen::Vector3d p = rays_.Point(x, y, z);
+          if ((p - joint).norm() <= reach) points_.push_back(p);
+        }
+      }
     }
   }
   torso_points_.assign(points_.begin(), points_.end());

@@ -98,9 +98,9 @@ struct Options {
   int torso_sample_px = 4;
   /// Fewest torso points for a fit.
   int min_torso_points = 30;
-  /// The chosen pair's shoulder areas join the torso points (when the pair was measured this
-  /// frame): the upper torso's surface out to the acromia, which holds the ellipsoid's width
-  /// and yaw where the chest alone is too flat to.
+  /// The shoulders' surface joins the torso points: the upper torso out to the acromia, which
+  /// holds the ellipsoid's width and yaw where the chest alone is too flat to. The measured
+  /// pair's 2D shoulder areas; without one, the user's points about each predicted joint.
   bool torso_with_shoulder_areas = true;
 
   /// Arms (upper arm and forearm ellipsoids, elbows and wrists).
@@ -114,6 +114,12 @@ struct Options {
   int arm_sample_px = 3;
   int min_arm_points = 15;
 
+  /// Plausibility (not in the paper): a user's torso yaw may differ from the last one reported
+  /// by at most turn_margin_deg plus max_turn_rate_dps times the time since; a larger change
+  /// is refused ("implausible"). Seen side on, a user's shoulders overlap in the image and the
+  /// pair can come out swapped, which turns the torso by 150 degrees in a frame.
+  double max_turn_rate_dps = 300.0;
+  double turn_margin_deg = 20.0;
   /// Frames a user's shoulders are predicted without a measured pair before the user is no
   /// longer reported (the EKF carries a shoulder through a few frames of occlusion).
   int max_missed_frames = 6;
@@ -179,6 +185,8 @@ class TorsoTracker {
     ShoulderFilter shoulder[2];  ///< the user's 0 left, 1 right
     int missed = 0;              ///< consecutive frames without a pair that reached the filters
     int last_face_frame = -1;
+    bool has_yaw = false;  ///< a yaw was reported: last_yaw_rad at last_yaw_time_s
+    double last_yaw_rad = 0.0, last_yaw_time_s = 0.0;
     int last_seen_frame = -1;
     User(const ShoulderFilterOptions& o, const Intrinsics& k) : shoulder{ShoulderFilter(o, k), ShoulderFilter(o, k)} {}
   };
