@@ -135,7 +135,7 @@ struct PairScoringOptions {
   /// sweep` over the avatar presets (the paper's face centroid and shoulder points differ from
   /// the skin blob's centroid and the joint centres), which users repeat for their people.
   double torso_width_h = 0.25;
-  double face_to_shoulders_h = 0.10;
+  double face_to_shoulders_h = 0.08;
   double width_sigma_h = 0.04;
   double face_distance_sigma_h = 0.04;
   /// A pair scoring below this (product of the two Gaussians, 1 = exact) is no pair.

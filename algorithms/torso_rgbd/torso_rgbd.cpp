@@ -82,6 +82,7 @@ bool Options::IsValid(std::string* error) const {
   }
   if (height_frames < 1) return Fail(error, "height_frames must be >= 1");
   if (!(min_height_m > 0.0) || !(max_height_m > min_height_m)) return Fail(error, "need 0 < min_height_m < max_height_m");
+  if (!(max_face_below_top_h > 0.0)) return Fail(error, "max_face_below_top_h must be > 0");
   if (!(window_half_width_h > 0.0) || !(window_above_h > 0.0) || !(window_below_h > 0.0)) {
     return Fail(error, "window_half_width_h, window_above_h and window_below_h must be > 0");
   }
@@ -112,6 +113,8 @@ std::vector<common::OptionField> Options::Fields() {
       {"height_frames", "frames", "H is the median of a face track's first this many frames", &height_frames},
       {"min_height_m", "m", "shortest standing user", &min_height_m},
       {"max_height_m", "m", "tallest standing user", &max_height_m},
+      {"max_face_below_top_h", "fraction of H", "a face's centre lies at most this below the top of its silhouette",
+       &max_face_below_top_h},
       {"window_half_width_h", "fraction of H", "silhouette window: to each side of the face", &window_half_width_h},
       {"window_above_h", "fraction of H", "silhouette window: above the face centre", &window_above_h},
       {"window_below_h", "fraction of H", "silhouette window: below the face centre", &window_below_h},
@@ -310,6 +313,40 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
                         static_cast<int>(scale.Px(options_.window_above_h) + scale.Px(options_.window_below_h)) + 1);
   const Silhouette& silhouette = silhouettes_.Extract(depth_m, face.centre_px, z_face, window, face_width_px);
   last_silhouette_ = &silhouette;
+  if (silhouette.ok) {
+    // A face is the top of its user: above its centre only the head (a hand at the chest that the
+    // skin tracker took for a face has its user's head above it).
+    int top = fy;
+    const int half = std::max(1, static_cast<int>(face_width_px / 4.0));
+    for (int x = std::max(0, fx - half); x <= std::min(depth_m.cols - 1, fx + half); ++x) {
+      for (int y = silhouette.window.y; y < top; ++y) {
+        if (silhouette.mask.at<std::uint8_t>(y, x)) {
+          top = y;
+          break;
+        }
+      }
+    }
+    if (fy - top > scale.Px(options_.max_face_below_top_h)) {
+      fail(common::Failure::kNoPersonFound, "face blob " + std::to_string(fy - top) +
+                                                " px below the top of its silhouette: not a face");
+      return;
+    }
+    // One user, one face: another face blob on the same silhouette that the skin tracker
+    // believes more is the user's face, and this one a hand beside it.
+    for (const skin_tracker::ClassifiedBlob& other : *blobs_) {
+      if (other.track_id == face_blob.track_id || other.blob_class == common::BlobClass::kObject) continue;
+      const auto seen = face_frames_.find(other.track_id);
+      if (seen == face_frames_.end() || frame_ - seen->second > options_.face_memory_frames) continue;
+      const int ox = static_cast<int>(std::lround(other.mean_px.x())), oy = static_cast<int>(std::lround(other.mean_px.y()));
+      if (ox < 0 || oy < 0 || ox >= depth_m.cols || oy >= depth_m.rows || !silhouette.mask.at<std::uint8_t>(oy, ox)) continue;
+      const double mine = face_blob.belief[0], theirs = other.belief[0];
+      if (theirs > mine || (theirs == mine && other.track_id < face_blob.track_id)) {
+        fail(common::Failure::kNoPersonFound, "face blob on the silhouette of face " + std::to_string(other.track_id) +
+                                                  ", which is more of a face");
+        return;
+      }
+    }
+  }
   const ShoulderDetection* detection = nullptr;
   ShoulderPair pair;
   if (silhouette.ok) {

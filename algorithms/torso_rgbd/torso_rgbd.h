@@ -75,6 +75,10 @@ struct Options {
   /// face that is a hand): the user is not estimated until one in range is seen. Metres.
   double min_height_m = 1.2;
   double max_height_m = 2.2;
+  /// A face blob's centre lies at most this below the top of its silhouette (above the face
+  /// only the head: the crown is about 0.09 H above the face's centre); one lower is a hand
+  /// the skin tracker took for a face, with its user's head above it. Fraction of H.
+  double max_face_below_top_h = 0.16;
   /// The image window the silhouette is searched in, around the face: half_width_h of H to
   /// each side, above_h above and below_h below the face centre (the upper body with the arms
   /// raised; not the legs nor the floor). Fractions of H.

@@ -317,6 +317,15 @@ common::Background EmptyWall(int frames) {
   return b;
 }
 
+// The scene's own proportions for the pair's face criterion: its face centre is 0.25 m above
+// the shoulder line, for the 1.67 m stature the estimator reads off the face's height; the
+// default (0.08 H, from the sweep over the avatars) fits a human neck, not this scene's.
+Options SceneOptions() {
+  Options options;
+  options.pairs.face_to_shoulders_h = 0.15;
+  return options;
+}
+
 TEST(TorsoRgbdTest, AUserFacingTheCameraHasTheirShouldersWhereTheyAreAndNoYaw) {
   const synthetic::PersonScene scene;
   const cv::Mat depth = scene.Depth();
@@ -325,7 +334,7 @@ TEST(TorsoRgbdTest, AUserFacingTheCameraHasTheirShouldersWhereTheyAreAndNoYaw) {
   // The shoulder spheres' centres in the world; the user's left is on the image's right.
   const Eigen::Vector3d left_truth = camera.T_world_camera * scene.shoulder[1].centre_m;
   const Eigen::Vector3d right_truth = camera.T_world_camera * scene.shoulder[0].centre_m;
-  TorsoRgbdEstimator estimator{Options{}};
+  TorsoRgbdEstimator estimator{SceneOptions()};
   estimator.Reset(EmptyWall(5));
   int valid = 0;
   for (int frame = 0; frame < 15; ++frame) {
@@ -377,7 +386,7 @@ TEST(TorsoRgbdTest, DepthDropoutsNaNsAndInfinitiesDoNotBreakIt) {
   for (int i = 0; i < depth.rows * depth.cols; i += 7)
     depth.at<float>(i / depth.cols, i % depth.cols) = bad[(i / 7) % 3];
   const common::CameraObservation camera = Camera(bgr, depth);
-  TorsoRgbdEstimator estimator{Options{}};
+  TorsoRgbdEstimator estimator{SceneOptions()};
   estimator.Reset(EmptyWall(5));
   common::Estimate e;
   for (int frame = 0; frame < 6; ++frame) e = ProcessNoThrow(&estimator, Observe({camera}, frame));
@@ -401,7 +410,7 @@ TEST(TorsoRgbdTest, DepthDropoutsNaNsAndInfinitiesDoNotBreakIt) {
 TEST(TorsoRgbdTest, TooFewTorsoPointsIsNoEstimateWithTheReason) {
   const synthetic::PersonScene scene;
   const cv::Mat depth = scene.Depth();
-  Options options;
+  Options options = SceneOptions();
   options.min_torso_points = 100000;
   TorsoRgbdEstimator estimator{options};
   estimator.Reset(EmptyWall(5));
@@ -443,14 +452,15 @@ TEST(TorsoRgbdTest, AFaceWithoutDepthOrAtNoStandingHeightIsNoEstimateWithTheReas
   }
   {
     // Depth of a flat wall only (3 m: a stature of 1.92 m): the silhouette seeded at the face is
-    // the wall in the whole window, which has no neck and no shoulders.
+    // the wall in the whole window, reaching far above the face: no user's face is that far
+    // below the top of its silhouette (and the wall has no neck and no shoulders either).
     TorsoRgbdEstimator estimator{Options{}};
     estimator.Reset(EmptyWall(5));
     common::Estimate e;
     for (int frame = 0; frame < 5; ++frame) e = ProcessNoThrow(&estimator, Observe({Camera(bgr, Wall())}, frame));
     EXPECT_FALSE(e.valid);
     EXPECT_EQ(e.failure, common::Failure::kNoPersonFound) << common::FailureText(e);
-    EXPECT_NE(e.failure_detail.find("no shoulder pair"), std::string::npos) << e.failure_detail;
+    EXPECT_NE(e.failure_detail.find("below the top of its silhouette: not a face"), std::string::npos) << e.failure_detail;
     EXPECT_TRUE(e.people.empty());
   }
 }
