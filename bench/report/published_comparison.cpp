@@ -9,6 +9,7 @@
 #include "bench/registry.h"
 #include "bench/report/charts.h"
 #include "bench/report/head_pose_table.h"
+#include "bench/report/torso_table.h"
 
 namespace posebench::bench::report {
 
@@ -136,6 +137,7 @@ void WritePublishedComparison(const Model& m, const PublishedFigures* published,
       WriteHeadYawSuccessByAngle(m, out);
       head_yaw_written = true;
     }
+    if (family == "torso_yaw") WritePaper000Table1(m, *published, out);
   }
   // Paper 002's per-angle words need no published figure to stand beside this run's bins.
   if (!head_yaw_written) WriteHeadYawSuccessByAngle(m, out);
