@@ -1,9 +1,10 @@
 # The default suite: what `scripts/run.sh` renders. One scenario per kind of test movie the
-# papers use, and paper 002's experiments (scenarios/paper002.yaml: four 60 s bartending
-# sequences, head turning in two lights, the attention rule): about 6000 frames, some minutes
-# on 2 cores and about 18 GB of sequences.
+# papers use, paper 002's experiments (scenarios/paper002.yaml: four 60 s bartending
+# sequences, head turning in two lights, the attention rule) and paper 000's
+# (scenarios/paper000.yaml: the six Table 1 test cases, two and four users, a start
+# mid-motion): about 12700 frames, some minutes on 2 cores.
 suite: default
-description: posebench's default scenarios (one person, Kinect-like RGB-D, fish-eye head) and paper 002's bar and head turning
+description: posebench's default scenarios (one person, Kinect-like RGB-D, fish-eye head), paper 002's bar and head turning and paper 000's torso test cases
 scenarios:
   - wave_kinect.yaml
   - walk_fisheye.yaml
@@ -18,3 +19,12 @@ scenarios:
   - paper002/head_turning_normal.yaml
   - paper002/head_turning_low_light.yaml
   - paper002/attention_seeking.yaml
+  - paper000/test_case_1.yaml
+  - paper000/test_case_2.yaml
+  - paper000/test_case_3.yaml
+  - paper000/test_case_4.yaml
+  - paper000/test_case_5.yaml
+  - paper000/test_case_6.yaml
+  - paper000/two_users.yaml
+  - paper000/four_users.yaml
+  - paper000/mid_motion.yaml
