@@ -83,6 +83,7 @@ bool Options::IsValid(std::string* error) const {
   if (height_frames < 1) return Fail(error, "height_frames must be >= 1");
   if (!(min_height_m > 0.0) || !(max_height_m > min_height_m)) return Fail(error, "need 0 < min_height_m < max_height_m");
   if (!(max_face_below_top_h > 0.0)) return Fail(error, "max_face_below_top_h must be > 0");
+  if (!(face_belief_margin >= 0.0 && face_belief_margin <= 1.0)) return Fail(error, "face_belief_margin must be in [0, 1]");
   if (!(window_half_width_h > 0.0) || !(window_above_h > 0.0) || !(window_below_h > 0.0)) {
     return Fail(error, "window_half_width_h, window_above_h and window_below_h must be > 0");
   }
@@ -115,6 +116,7 @@ std::vector<common::OptionField> Options::Fields() {
       {"max_height_m", "m", "tallest standing user", &max_height_m},
       {"max_face_below_top_h", "fraction of H", "a face's centre lies at most this below the top of its silhouette",
        &max_face_below_top_h},
+      {"face_belief_margin", "", "a face on the silhouette of a face believed more by this is a hand", &face_belief_margin},
       {"window_half_width_h", "fraction of H", "silhouette window: to each side of the face", &window_half_width_h},
       {"window_above_h", "fraction of H", "silhouette window: above the face centre", &window_above_h},
       {"window_below_h", "fraction of H", "silhouette window: below the face centre", &window_below_h},
@@ -339,8 +341,9 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
       if (seen == face_frames_.end() || frame_ - seen->second > options_.face_memory_frames) continue;
       const int ox = static_cast<int>(std::lround(other.mean_px.x())), oy = static_cast<int>(std::lround(other.mean_px.y()));
       if (ox < 0 || oy < 0 || ox >= depth_m.cols || oy >= depth_m.rows || !silhouette.mask.at<std::uint8_t>(oy, ox)) continue;
+      // Two users side by side whose silhouettes touch are both faces with a high belief.
       const double mine = face_blob.belief[0], theirs = other.belief[0];
-      if (theirs > mine || (theirs == mine && other.track_id < face_blob.track_id)) {
+      if (theirs - mine > options_.face_belief_margin) {
         fail(common::Failure::kNoPersonFound, "face blob on the silhouette of face " + std::to_string(other.track_id) +
                                                   ", which is more of a face");
         return;
@@ -460,6 +463,27 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
   out->ok = true;
 }
 
+template <typename Keep>
+void TorsoTracker::AppendUserPointsNear(const Eigen::Vector3d& centre_m, double reach_m, int stride, const cv::Mat& depth_m,
+                                        const Silhouette& silhouette, Keep keep, std::vector<Eigen::Vector3d>* out) const {
+  if (!(centre_m.z() > 0.0)) return;
+  const std::optional<Eigen::Vector2d> c = rays_.camera().Project(centre_m);
+  if (!c) return;
+  // The sphere's image is at most its radius over the depth of its nearest point wide.
+  const double r_px = reach_m * intrinsics_.fx / std::max(0.3, centre_m.z() - reach_m);
+  const int x0 = std::max(0, static_cast<int>(c->x() - r_px)), x1 = std::min(depth_m.cols - 1, static_cast<int>(c->x() + r_px));
+  const int y0 = std::max(0, static_cast<int>(c->y() - r_px)), y1 = std::min(depth_m.rows - 1, static_cast<int>(c->y() + r_px));
+  for (int y = y0; y <= y1; y += stride) {
+    for (int x = x0; x <= x1; x += stride) {
+      if (!silhouette.mask.at<std::uint8_t>(y, x)) continue;
+      const float z = depth_m.at<float>(y, x);
+      if (!(z > 0.0f)) continue;
+      const Eigen::Vector3d p = rays_.Point(x, y, z);
+      if ((p - centre_m).norm() <= reach_m && keep(p)) out->push_back(p);
+    }
+  }
+}
+
 bool TorsoTracker::FitTorso(const Eigen::Vector3d& right_m, const Eigen::Vector3d& left_m, const Eigen::Vector3d& up_m,
                             double H, const cv::Mat& depth_m, const Silhouette& silhouette,
                             const ShoulderDetection* measured_pair, UserResult* out) {
@@ -564,21 +588,8 @@ bool TorsoTracker::FitTorso(const Eigen::Vector3d& right_m, const Eigen::Vector3
     // pixels whose points lie within the shoulder area's radius plus the joint's of it.
     const double reach = (options_.shoulders.shoulder_area_radius_h + options_.shoulders.max_sphere_radius_h) * H;
     for (const Eigen::Vector3d& joint : {left_m, right_m}) {
-      const std::optional<Eigen::Vector2d> c = rays_.camera().Project(joint);
-      if (!c || !(joint.z() > reach)) continue;
-      const double r_px = reach * intrinsics_.fx / (joint.z() - reach);
-      const int stride = options_.shoulders.pixel_stride;
-      const int ax0 = std::max(0, static_cast<int>(c->x() - r_px)), ax1 = std::min(depth_m.cols - 1, static_cast<int>(c->x() + r_px));
-      const int ay0 = std::max(0, static_cast<int>(c->y() - r_px)), ay1 = std::min(depth_m.rows - 1, static_cast<int>(c->y() + r_px));
-      for (int y = ay0; y <= ay1; y += stride) {
-        for (int x = ax0; x <= ax1; x += stride) {
-          if (!silhouette.mask.at<std::uint8_t>(y, x)) continue;
-          const float z = depth_m.at<float>(y, x);
-          if (!(z > 0.0f)) continue;
-          const Eigen::Vector3d p = rays_.Point(x, y, z);
-          if ((p - joint).norm() <= reach) points_.push_back(p);
-        }
-      }
+      AppendUserPointsNear(joint, reach, options_.shoulders.pixel_stride, depth_m, silhouette,
+                           [](const Eigen::Vector3d&) { return true; }, &points_);
     }
   }
   torso_points_.assign(points_.begin(), points_.end());
@@ -605,24 +616,13 @@ void TorsoTracker::FitArm(int side, const Eigen::Vector3d& shoulder_m, const Eig
   // in `excluded`.
   auto gather = [&](const Eigen::Vector3d& from, double reach, const Ellipsoid* excluded) {
     points_.clear();
-    const double z = from.z();
-    if (!(z > 0.0)) return;
-    const std::optional<Eigen::Vector2d> c = rays_.camera().Project(from);
-    if (!c) return;
-    const double r_px = reach * intrinsics_.fx / std::max(0.3, z - reach);
-    const int x0 = std::max(0, static_cast<int>(c->x() - r_px)), x1 = std::min(depth_m.cols - 1, static_cast<int>(c->x() + r_px));
-    const int y0 = std::max(0, static_cast<int>(c->y() - r_px)), y1 = std::min(depth_m.rows - 1, static_cast<int>(c->y() + r_px));
-    for (int y = y0; y <= y1; y += step) {
-      for (int x = x0; x <= x1; x += step) {
-        if (!silhouette.mask.at<std::uint8_t>(y, x)) continue;
-        const float d = depth_m.at<float>(y, x);
-        if (!(d > 0.0f)) continue;
-        const Eigen::Vector3d p = rays_.Point(x, y, d);
-        if ((p - from).norm() > reach || torso.K(p) < exclusion2 || (p - head_centre).norm() < head_radius) continue;
-        if (excluded && excluded->K(p) < exclusion2) continue;
-        points_.push_back(p);
-      }
-    }
+    AppendUserPointsNear(
+        from, reach, step, depth_m, silhouette,
+        [&](const Eigen::Vector3d& p) {
+          return torso.K(p) >= exclusion2 && (p - head_centre).norm() >= head_radius &&
+                 !(excluded && excluded->K(p) < exclusion2);
+        },
+        &points_);
   };
   // Fits a limb part hanging from `from` of the given length, its start along `direction`
   // (unit); returns the far end, or nullopt.

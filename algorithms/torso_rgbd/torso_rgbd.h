@@ -76,9 +76,14 @@ struct Options {
   double min_height_m = 1.2;
   double max_height_m = 2.2;
   /// A face blob's centre lies at most this below the top of its silhouette (above the face
-  /// only the head: the crown is about 0.09 H above the face's centre); one lower is a hand
-  /// the skin tracker took for a face, with its user's head above it. Fraction of H.
-  double max_face_below_top_h = 0.16;
+  /// only the head: the crown is about 0.09 H above the face's centre, and a hand raised over
+  /// the head adds to that); one lower is a hand at the chest that the skin tracker took for
+  /// a face, with its user's head above it. Fraction of H.
+  double max_face_below_top_h = 0.22;
+  /// One user, one face: a face blob on the silhouette of another face whose face belief (the
+  /// skin tracker's) is higher by more than this is the user's hand beside their face. Users
+  /// side by side whose silhouettes touch are both believed faces and both kept.
+  double face_belief_margin = 0.15;
   /// The image window the silhouette is searched in, around the face: half_width_h of H to
   /// each side, above_h above and below_h below the face centre (the upper body with the arms
   /// raised; not the legs nor the floor). Fractions of H.
@@ -203,6 +208,12 @@ class TorsoTracker {
               const std::optional<Eigen::Vector3d>& hand_m, const Eigen::Vector3d& face_m, const cv::Mat& depth_m,
               const Silhouette& silhouette,
               const Ellipsoid& torso, const Eigen::Isometry3d& T_world_camera, UserResult* out);
+
+  // Appends the 3D points of the user's pixels (every stride-th) within reach_m of centre_m
+  // that `keep` accepts.
+  template <typename Keep>
+  void AppendUserPointsNear(const Eigen::Vector3d& centre_m, double reach_m, int stride, const cv::Mat& depth_m,
+                            const Silhouette& silhouette, Keep keep, std::vector<Eigen::Vector3d>* out) const;
 
   Options options_;
   skin_tracker::SkinTracker skin_;
