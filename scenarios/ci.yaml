@@ -1,7 +1,7 @@
 # The CI suite: what the README's test command runs and checks against the committed baseline
-# (reports/baseline/ci). Small on purpose: about 590 frames, about a minute on 2 cores.
+# (reports/baseline/ci). Small on purpose: about 1310 frames, a few minutes on 2 cores.
 suite: ci
-description: CI regression suite (torso orientation, floor position, posture, several people, the simulated detectors, paper 002's bar and head turning) for the built-in estimators
+description: CI regression suite (torso orientation, floor position, posture, several people, the simulated detectors, paper 002's bar and head turning, paper 000's torso from RGB-D) for the built-in estimators
 scenarios:
   - wave_kinect.yaml
   - turn_in_place.yaml
@@ -11,7 +11,9 @@ scenarios:
   - ci_four_people.yaml
   - ci_bartender.yaml
   - ci_head_turning.yaml
-estimators: [floor_centroid, torso_pca, kinect_skeleton, openpose_body25, skin_tracker, face_pose_lsm]
+  - ci_torso_rgbd.yaml
+  - ci_torso_rgbd_two_users.yaml
+estimators: [floor_centroid, torso_pca, kinect_skeleton, openpose_body25, skin_tracker, face_pose_lsm, torso_rgbd]
 check:
   # Results are deterministic: on the same binary and Mesa nothing moves. These tolerances
   # allow rounding and small, deliberate changes; a larger change must rewrite the baseline
@@ -123,4 +125,40 @@ check:
     face_pose_lsm/head_yaw.max_error_deg: {max: 90}                      # [49.9 deg]
   # CI machines are shared and noisy: speed fails only when an estimator's cost relative to
   # the reference workload measured in the same run doubles.
+    torso_rgbd/detection.dp_percent: {min: 60}                           # [94.8 %, ci_torso_rgbd]
+    torso_rgbd/torso_yaw.dp_percent: {min: 85}                           # [94.8 %]
+    torso_rgbd/torso_yaw.mean_error_deg: {max: 8}                        # [2.83 deg; paper 000's Table 1: 6.23]
+    torso_rgbd/torso_yaw.median_error_deg: {max: 5}                      # [1.8 deg]
+    torso_rgbd/torso_yaw.std_error_deg: {max: 10}                        # [4.1 deg; paper 000: 5.73]
+    torso_rgbd/torso_yaw.max_error_deg: {max: 90}                        # [39 deg]
+    torso_rgbd/joints.l_shoulder.ade_m: {max: 0.08}                      # [0.034 m]
+    torso_rgbd/joints.r_shoulder.ade_m: {max: 0.08}                      # [0.036 m]
+    torso_rgbd/joints.ade_m: {max: 0.35}                                 # [0.146 m; elbows and wrists 0.12-0.33]
+    torso_rgbd/tracking.mota_percent: {min: 40}                          # [94.8 %]
+    torso_rgbd/tracking.identity_switches: {max: 5}                      # [0]
+    ci_torso_rgbd_two_users/torso_rgbd/torso_yaw.dp_percent: {min: 50}   # [67.5 %: the man walks in side on]
+    ci_torso_rgbd_two_users/torso_rgbd/detection.false_detections: {max: 100}  # [42]
+    ci_torso_rgbd_two_users/torso_rgbd/torso_yaw.mean_error_deg: {max: 25}     # [12.5 deg: a pair swapped side on]
+    ci_torso_rgbd_two_users/torso_rgbd/torso_yaw.std_error_deg: {max: 50}      # [34 deg]
+    ci_torso_rgbd_two_users/torso_rgbd/torso_yaw.max_error_deg: {max: 180}     # [175 deg]
+    ci_torso_rgbd_two_users/torso_rgbd/joints.l_shoulder.ade_m: {max: 0.15}    # [0.057 m]
+    ci_torso_rgbd_two_users/torso_rgbd/joints.r_shoulder.ade_m: {max: 0.15}    # [0.063 m]
+    ci_bartender/torso_rgbd/torso_yaw.dp_percent: {min: 55}              # [75.3 %: four customers, hands at faces]
+    ci_bartender/torso_rgbd/detection.false_detections: {max: 60}        # [27]
+    ci_bartender/torso_rgbd/torso_yaw.std_error_deg: {max: 16}           # [7.8 deg]
+    ci_bartender/torso_rgbd/joints.l_shoulder.ade_m: {max: 0.15}         # [0.070 m]
+    ci_bartender/torso_rgbd/joints.r_shoulder.ade_m: {max: 0.2}          # [0.097 m]
+    ci_head_turning/torso_rgbd/torso_yaw.mean_error_deg: {max: 20}       # [8.3 deg: the body turns with the head]
+    ci_head_turning/torso_rgbd/torso_yaw.std_error_deg: {max: 30}        # [13.1 deg]
+    ci_head_turning/torso_rgbd/torso_yaw.max_error_deg: {max: 180}       # [74 deg]
+    ci_head_turning/torso_rgbd/joints.l_shoulder.ade_m: {max: 0.15}      # [0.066 m]
+    ci_head_turning/torso_rgbd/joints.r_shoulder.ade_m: {max: 0.15}      # [0.069 m]
+    ci_torso_rgbd/kinect_skeleton/detection.dp_percent: {min: 0}         # [0 %: NiTE never registers her, as OpenNI in Table 1's cases 5 and 6]
+    ci_torso_rgbd/kinect_skeleton/torso_yaw.dp_percent: {min: 0}         # [0 %]
+    ci_torso_rgbd/kinect_skeleton/tracking.mota_percent: {min: 0}        # [0 %]
+    ci_torso_rgbd/torso_pca/torso_yaw.max_error_deg: {max: 180}          # [91 deg: turned side on]
+    ci_torso_rgbd_two_users/floor_centroid/detection.dp_percent: {min: 50}    # [64.5 %: one person of two]
+    ci_torso_rgbd_two_users/torso_pca/detection.dp_percent: {min: 50}         # [64.5 %]
+    ci_torso_rgbd_two_users/torso_pca/torso_yaw.dp_percent: {min: 50}         # [64.5 %]
+    ci_torso_rgbd_two_users/face_pose_lsm/detection.false_detections: {max: 200}  # [117: hands taken for faces]
   speed_tolerance_ratio: 2.0
