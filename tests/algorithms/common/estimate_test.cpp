@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <iterator>
 #include <set>
 #include <string>
 
@@ -17,7 +18,10 @@ TEST(EstimateTest, FailureNamesAreDistinctPhrasesWithoutParentheses) {
     EXPECT_EQ(name.find('('), std::string::npos) << name;
     EXPECT_FALSE(name.empty());
   }
-  EXPECT_EQ(names.size(), static_cast<std::size_t>(static_cast<int>(Failure::kOther) + 1));
+  // Every kind is listed once: the list is as long as the enum, whose last kind it ends with.
+  EXPECT_EQ(names.size(), std::size(kAllFailures));
+  EXPECT_EQ(static_cast<std::size_t>(kAllFailures[std::size(kAllFailures) - 1]) + 1, std::size(kAllFailures));
+  EXPECT_EQ(kAllFailures[std::size(kAllFailures) - 1], Failure::kImplausible);
 }
 
 TEST(EstimateTest, FailSetsTheKindAndDetailAndTextShowsThem) {
