@@ -155,6 +155,18 @@ bool EllipsoidFitOptions::IsValid(std::string* error) const {
   return true;
 }
 
+std::vector<common::OptionField> EllipsoidFitOptions::Fields() {
+  return {{"max_iterations", "", "sweeps over the 9 parameters", &max_iterations},
+          {"centre_step_m", "m", "first centre step", &centre_step_m},
+          {"rotation_step_rad", "rad", "first rotation step", &rotation_step_rad},
+          {"axis_step_m", "m", "first semi-axis step", &axis_step_m},
+          {"step_factor", "", "a step grows by this on success, shrinks by it on failure", &step_factor},
+          {"min_step_fraction", "", "converged when every step is below its first times this", &min_step_fraction},
+          {"relative_tolerance", "", "converged when a sweep gains less than this of the cost", &relative_tolerance},
+          {"min_axis_scale", "", "semi-axes at least this of the start's", &min_axis_scale},
+          {"max_axis_scale", "", "semi-axes at most this of the start's", &max_axis_scale}};
+}
+
 const char* EllipsoidFitTerminationName(EllipsoidFitTermination t) {
   switch (t) {
     case EllipsoidFitTermination::kConverged: return "converged";

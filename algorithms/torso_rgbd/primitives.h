@@ -13,6 +13,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "algorithms/common/option_fields.h"
+
 namespace posebench::torso_rgbd {
 
 // ---------------------------------------------------------------------------------------------
@@ -101,6 +103,8 @@ struct EllipsoidFitOptions {
   double min_axis_scale = 0.7;
   double max_axis_scale = 1.4;
   bool IsValid(std::string* error) const;
+  /// Names, units and one-line docs of the fields, for setting them by name.
+  std::vector<common::OptionField> Fields();
 };
 
 enum class EllipsoidFitTermination {

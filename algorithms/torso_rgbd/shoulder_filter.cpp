@@ -22,17 +22,26 @@ bool ShoulderFilterOptions::IsValid(std::string* error) const {
   return true;
 }
 
+std::vector<common::OptionField> ShoulderFilterOptions::Fields() {
+  return {{"acceleration_sigma_mps2", "m/s^2", "EKF's white acceleration noise", &acceleration_sigma_mps2},
+          {"pixel_sigma_px", "px", "EKF's measured pixel noise", &pixel_sigma_px},
+          {"depth_sigma_m", "m", "EKF's measured depth noise at 0 m", &depth_sigma_m},
+          {"depth_sigma_per_m2", "m/m^2", "EKF's depth noise growth with z^2", &depth_sigma_per_m2},
+          {"gate_chi2", "", "EKF's gate on the squared Mahalanobis distance", &gate_chi2},
+          {"initial_velocity_sigma_mps", "m/s", "EKF's first velocity uncertainty", &initial_velocity_sigma_mps}};
+}
+
 Eigen::Vector3d ShoulderFilter::Measure(const Eigen::Vector3d& p) const {
-  return {intrinsics_.fx * p.x() / p.z() + intrinsics_.cx, intrinsics_.fy * p.y() / p.z() + intrinsics_.cy, p.z()};
+  return {camera_.fx_px * p.x() / p.z() + camera_.cx_px, camera_.fy_px * p.y() / p.z() + camera_.cy_px, p.z()};
 }
 
 Eigen::Matrix<double, 3, 6> ShoulderFilter::MeasurementJacobian(const Eigen::Vector3d& p) const {
   Eigen::Matrix<double, 3, 6> H = Eigen::Matrix<double, 3, 6>::Zero();
   const double iz = 1.0 / p.z();
-  H(0, 0) = intrinsics_.fx * iz;
-  H(0, 2) = -intrinsics_.fx * p.x() * iz * iz;
-  H(1, 1) = intrinsics_.fy * iz;
-  H(1, 2) = -intrinsics_.fy * p.y() * iz * iz;
+  H(0, 0) = camera_.fx_px * iz;
+  H(0, 2) = -camera_.fx_px * p.x() * iz * iz;
+  H(1, 1) = camera_.fy_px * iz;
+  H(1, 2) = -camera_.fy_px * p.y() * iz * iz;
   H(2, 2) = 1.0;
   return H;
 }
@@ -51,7 +60,7 @@ void ShoulderFilter::Start(double time_s, const Eigen::Vector3d& position_m) {
   // The position's uncertainty is the measurement's, mapped back through the projection.
   const double z = std::max(position_m.z(), 0.1);
   const double sz = options_.depth_sigma_m + options_.depth_sigma_per_m2 * z * z;
-  const double sxy = options_.pixel_sigma_px * z / intrinsics_.fx + sz * 0.5;
+  const double sxy = options_.pixel_sigma_px * z / camera_.fx_px + sz * 0.5;
   P_.setZero();
   P_.diagonal() << sxy * sxy, sxy * sxy, sz * sz, Eigen::Vector3d::Constant(options_.initial_velocity_sigma_mps *
                                                                             options_.initial_velocity_sigma_mps);

@@ -14,6 +14,9 @@
 
 #include <Eigen/Core>
 
+#include "algorithms/common/camera.h"
+#include "algorithms/common/option_fields.h"
+
 namespace posebench::torso_rgbd {
 
 struct ShoulderFilterOptions {
@@ -32,11 +35,8 @@ struct ShoulderFilterOptions {
   /// The first measurement's velocity uncertainty. Metres per second.
   double initial_velocity_sigma_mps = 0.5;
   bool IsValid(std::string* error) const;
-};
-
-/// The pinhole intrinsics the measurement uses (undistorted; pixels).
-struct Intrinsics {
-  double fx = 525.0, fy = 525.0, cx = 319.5, cy = 239.5;
+  /// Names, units and one-line docs of the fields, for setting them by name.
+  std::vector<common::OptionField> Fields();
 };
 
 class ShoulderFilter {
@@ -44,8 +44,10 @@ class ShoulderFilter {
   using Vector6d = Eigen::Matrix<double, 6, 1>;
   using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
-  ShoulderFilter(const ShoulderFilterOptions& options, const Intrinsics& intrinsics)
-      : options_(options), intrinsics_(intrinsics) {}
+  /// The measurement projects with the camera's focal lengths and principal point (the
+  /// undistorted pinhole: the 3D points it measures were back-projected through the distortion).
+  ShoulderFilter(const ShoulderFilterOptions& options, const common::PinholeCamera& camera)
+      : options_(options), camera_(camera) {}
 
   bool initialised() const { return initialised_; }
   /// Starts the track at a measured position (camera frame, metres), at rest.
@@ -72,7 +74,7 @@ class ShoulderFilter {
   Eigen::Matrix3d MeasurementNoise(double z_m) const;
 
   ShoulderFilterOptions options_;
-  Intrinsics intrinsics_;
+  common::PinholeCamera camera_;
   bool initialised_ = false;
   double time_s_ = 0.0;
   Vector6d x_ = Vector6d::Zero();

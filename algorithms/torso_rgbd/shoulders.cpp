@@ -52,6 +52,26 @@ bool ShoulderDetectionOptions::IsValid(std::string* error) const {
   return true;
 }
 
+std::vector<common::OptionField> ShoulderDetectionOptions::Fields() {
+  return {{"neck_max_beside_h", "fraction of H", "neck within this sideways of the face", &neck_max_beside_h},
+          {"neck_max_below_h", "fraction of H", "neck within this below the face centre", &neck_max_below_h},
+          {"shoulder_max_beside_h", "fraction of H", "shoulder points within this sideways of the face",
+           &shoulder_max_beside_h},
+          {"shoulder_max_above_h", "fraction of H", "shoulder points from this above the face centre",
+           &shoulder_max_above_h},
+          {"shoulder_max_below_h", "fraction of H", "shoulder points to this below the face centre",
+           &shoulder_max_below_h},
+          {"acromial_min_curvature", "face widths^-1", "acromial points' convexity at least", &acromial_min_curvature},
+          {"axillary_min_curvature", "face widths^-1", "axillary points' concavity at least", &axillary_min_curvature},
+          {"face_area_scale", "", "face ellipse scale of the tangent and normal tests", &face_area_scale},
+          {"shoulder_area_radius_h", "fraction of H", "2D shoulder area's radius", &shoulder_area_radius_h},
+          {"armpit_to_joint_h", "fraction of H", "shoulder area's centre from an axillary point", &armpit_to_joint_h},
+          {"pixel_stride", "px", "shoulder area points every this many pixels", &pixel_stride},
+          {"min_area_points", "", "fewest points for a shoulder sphere", &min_area_points},
+          {"min_sphere_radius_h", "fraction of H", "shoulder sphere's smallest radius", &min_sphere_radius_h},
+          {"max_sphere_radius_h", "fraction of H", "shoulder sphere's largest radius", &max_sphere_radius_h}};
+}
+
 const ShoulderDetection& ShoulderDetector::Detect(const Silhouette& silhouette, const FaceArea& face,
                                                   const UserScale& scale, const cv::Mat& depth_m,
                                                   const CameraRays& rays) {
@@ -221,6 +241,15 @@ bool PairScoringOptions::IsValid(std::string* error) const {
   if (!(width_sigma_h > 0.0) || !(face_distance_sigma_h > 0.0)) return Fail(error, "width_sigma_h and face_distance_sigma_h must be > 0");
   if (!(min_score >= 0.0 && min_score <= 1.0)) return Fail(error, "min_score must be in [0, 1]");
   return true;
+}
+
+std::vector<common::OptionField> PairScoringOptions::Fields() {
+  return {{"torso_width_h", "fraction of H", "expected shoulder-to-shoulder width (paper: about 0.25)", &torso_width_h},
+          {"face_to_shoulders_h", "fraction of H", "expected face centroid to shoulder midpoint (paper: about 0.18)",
+           &face_to_shoulders_h},
+          {"width_sigma_h", "fraction of H", "width criterion's sigma", &width_sigma_h},
+          {"face_distance_sigma_h", "fraction of H", "face distance criterion's sigma", &face_distance_sigma_h},
+          {"min_score", "", "lowest pair score", &min_score}};
 }
 
 ShoulderPair ChoosePair(const std::vector<ShoulderCandidate>& candidates, const Eigen::Vector3d& face_m,

@@ -28,6 +28,8 @@
 #include "algorithms/torso_rgbd/primitives.h"
 #include "algorithms/torso_rgbd/silhouette.h"
 
+#include "algorithms/common/option_fields.h"
+
 namespace posebench::torso_rgbd {
 
 /// The tracked face as the skin tracker gives it: the blob's mean and pixel covariance (a
@@ -73,6 +75,8 @@ struct ShoulderDetectionOptions {
   double min_sphere_radius_h = 0.02;
   double max_sphere_radius_h = 0.035;
   bool IsValid(std::string* error) const;
+  /// Names, units and one-line docs of the fields, for setting them by name.
+  std::vector<common::OptionField> Fields();
 };
 
 enum class ShoulderPointKind { kAcromial, kAxillary };
@@ -141,6 +145,8 @@ struct PairScoringOptions {
   /// A pair scoring below this (product of the two Gaussians, 1 = exact) is no pair.
   double min_score = 0.05;
   bool IsValid(std::string* error) const;
+  /// Names, units and one-line docs of the fields, for setting them by name.
+  std::vector<common::OptionField> Fields();
 };
 
 struct ShoulderPair {

@@ -24,6 +24,17 @@ bool SilhouetteOptions::IsValid(std::string* error) const {
   return true;
 }
 
+std::vector<common::OptionField> SilhouetteOptions::Fields() {
+  return {{"depth_band_m", "m", "user pixels within this of the face's depth", &depth_band_m},
+          {"max_depth_step_m", "m", "neighbours join within this depth step (plus the z^2 term)",
+           &max_depth_step_m},
+          {"depth_step_per_m2", "m/m^2", "depth step's growth with z^2", &depth_step_per_m2},
+          {"knot_spacing_face_widths", "face widths", "spline knot spacing",
+           &knot_spacing_face_widths},
+          {"min_knot_spacing_px", "px", "smallest spline knot spacing", &min_knot_spacing_px},
+          {"min_area_px", "px", "fewest pixels for a silhouette", &min_area_px}};
+}
+
 namespace {
 
 // Uniform cubic B-spline basis at local parameter t in [0, 1) and its two derivatives.

@@ -12,6 +12,8 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "algorithms/common/option_fields.h"
+
 namespace posebench::torso_rgbd {
 
 struct SilhouetteOptions {
@@ -33,6 +35,8 @@ struct SilhouetteOptions {
   /// Fewest pixels for a silhouette.
   int min_area_px = 200;
   bool IsValid(std::string* error) const;
+  /// Names, units and one-line docs of the fields, for setting them by name.
+  std::vector<common::OptionField> Fields();
 };
 
 /// One user's silhouette and its curvature. Curvature is signed so that concave parts (the

@@ -142,68 +142,12 @@ std::vector<common::OptionField> Options::Fields() {
       {"face_memory_frames", "frames", "a face track stays a face through this many frames classified otherwise",
        &face_memory_frames},
   };
-  common::AppendOptionFields("silhouette.",
-                             {{"depth_band_m", "m", "user pixels within this of the face's depth", &silhouette.depth_band_m},
-                              {"max_depth_step_m", "m", "neighbours join within this depth step (plus the z^2 term)",
-                               &silhouette.max_depth_step_m},
-                              {"depth_step_per_m2", "m/m^2", "depth step's growth with z^2", &silhouette.depth_step_per_m2},
-                              {"knot_spacing_face_widths", "face widths", "spline knot spacing",
-                               &silhouette.knot_spacing_face_widths},
-                              {"min_knot_spacing_px", "px", "smallest spline knot spacing", &silhouette.min_knot_spacing_px},
-                              {"min_area_px", "px", "fewest pixels for a silhouette", &silhouette.min_area_px}},
-                             &f);
-  common::AppendOptionFields(
-      "shoulders.",
-      {{"neck_max_beside_h", "fraction of H", "neck within this sideways of the face", &shoulders.neck_max_beside_h},
-       {"neck_max_below_h", "fraction of H", "neck within this below the face centre", &shoulders.neck_max_below_h},
-       {"shoulder_max_beside_h", "fraction of H", "shoulder points within this sideways of the face",
-        &shoulders.shoulder_max_beside_h},
-       {"shoulder_max_above_h", "fraction of H", "shoulder points from this above the face centre",
-        &shoulders.shoulder_max_above_h},
-       {"shoulder_max_below_h", "fraction of H", "shoulder points to this below the face centre",
-        &shoulders.shoulder_max_below_h},
-       {"acromial_min_curvature", "face widths^-1", "acromial points' convexity at least", &shoulders.acromial_min_curvature},
-       {"axillary_min_curvature", "face widths^-1", "axillary points' concavity at least", &shoulders.axillary_min_curvature},
-       {"face_area_scale", "", "face ellipse scale of the tangent and normal tests", &shoulders.face_area_scale},
-       {"shoulder_area_radius_h", "fraction of H", "2D shoulder area's radius", &shoulders.shoulder_area_radius_h},
-       {"armpit_to_joint_h", "fraction of H", "shoulder area's centre from an axillary point", &shoulders.armpit_to_joint_h},
-       {"pixel_stride", "px", "shoulder area points every this many pixels", &shoulders.pixel_stride},
-       {"min_area_points", "", "fewest points for a shoulder sphere", &shoulders.min_area_points},
-       {"min_sphere_radius_h", "fraction of H", "shoulder sphere's smallest radius", &shoulders.min_sphere_radius_h},
-       {"max_sphere_radius_h", "fraction of H", "shoulder sphere's largest radius", &shoulders.max_sphere_radius_h}},
-      &f);
-  common::AppendOptionFields(
-      "pairs.",
-      {{"torso_width_h", "fraction of H", "expected shoulder-to-shoulder width (paper: about 0.25)", &pairs.torso_width_h},
-       {"face_to_shoulders_h", "fraction of H", "expected face centroid to shoulder midpoint (paper: about 0.18)",
-        &pairs.face_to_shoulders_h},
-       {"width_sigma_h", "fraction of H", "width criterion's sigma", &pairs.width_sigma_h},
-       {"face_distance_sigma_h", "fraction of H", "face distance criterion's sigma", &pairs.face_distance_sigma_h},
-       {"min_score", "", "lowest pair score", &pairs.min_score}},
-      &f);
-  common::AppendOptionFields(
-      "filter.",
-      {{"acceleration_sigma_mps2", "m/s^2", "EKF's white acceleration noise", &filter.acceleration_sigma_mps2},
-       {"pixel_sigma_px", "px", "EKF's measured pixel noise", &filter.pixel_sigma_px},
-       {"depth_sigma_m", "m", "EKF's measured depth noise at 0 m", &filter.depth_sigma_m},
-       {"depth_sigma_per_m2", "m/m^2", "EKF's depth noise growth with z^2", &filter.depth_sigma_per_m2},
-       {"gate_chi2", "", "EKF's gate on the squared Mahalanobis distance", &filter.gate_chi2},
-       {"initial_velocity_sigma_mps", "m/s", "EKF's first velocity uncertainty", &filter.initial_velocity_sigma_mps}},
-      &f);
-  for (auto [prefix, fit] : {std::pair{"torso_fit.", &torso_fit}, std::pair{"arm_fit.", &arm_fit}}) {
-    common::AppendOptionFields(
-        prefix,
-        {{"max_iterations", "", "sweeps over the 9 parameters", &fit->max_iterations},
-         {"centre_step_m", "m", "first centre step", &fit->centre_step_m},
-         {"rotation_step_rad", "rad", "first rotation step", &fit->rotation_step_rad},
-         {"axis_step_m", "m", "first semi-axis step", &fit->axis_step_m},
-         {"step_factor", "", "a step grows by this on success, shrinks by it on failure", &fit->step_factor},
-         {"min_step_fraction", "", "converged when every step is below its first times this", &fit->min_step_fraction},
-         {"relative_tolerance", "", "converged when a sweep gains less than this of the cost", &fit->relative_tolerance},
-         {"min_axis_scale", "", "semi-axes at least this of the start's", &fit->min_axis_scale},
-         {"max_axis_scale", "", "semi-axes at most this of the start's", &fit->max_axis_scale}},
-        &f);
-  }
+  common::AppendOptionFields("silhouette.", silhouette.Fields(), &f);
+  common::AppendOptionFields("shoulders.", shoulders.Fields(), &f);
+  common::AppendOptionFields("pairs.", pairs.Fields(), &f);
+  common::AppendOptionFields("filter.", filter.Fields(), &f);
+  common::AppendOptionFields("torso_fit.", torso_fit.Fields(), &f);
+  common::AppendOptionFields("arm_fit.", arm_fit.Fields(), &f);
   common::AppendOptionFields("skin.", skin.Fields(), &f);
   return f;
 }
@@ -240,7 +184,6 @@ const std::vector<UserResult>& TorsoTracker::Process(double time_s, const cv::Ma
   ++frame_;
   results_.clear();
   rays_.Update(camera);
-  intrinsics_ = {camera.fx_px, camera.fy_px, camera.cx_px, camera.cy_px};
   const skin_tracker::SkinFrame& frame = skin_.Process(time_s, bgr);
   blobs_ = &frame.blobs;
   for (const skin_tracker::ClassifiedBlob& b : frame.blobs) {
@@ -250,7 +193,7 @@ const std::vector<UserResult>& TorsoTracker::Process(double time_s, const cv::Ma
     if (b.blob_class == common::BlobClass::kObject) continue;
     const auto seen = face_frames_.find(b.track_id);
     if (seen == face_frames_.end() || frame_ - seen->second > options_.face_memory_frames) continue;
-    User& user = users_.try_emplace(b.track_id, options_.filter, intrinsics_).first->second;
+    User& user = users_.try_emplace(b.track_id, options_.filter, camera).first->second;
     user.last_seen_frame = frame_;
     UserResult& out = results_.emplace_back();
     out.track_id = b.track_id;
@@ -282,8 +225,7 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
     fail(common::Failure::kNoPersonFound, "face centre outside the depth image");
     return;
   }
-  std::vector<float> depths;
-  const double z_face = MedianDepth(depth_m, fx, fy, std::max(1, static_cast<int>(face_width_px / 4.0)), &depths);
+  const double z_face = MedianDepth(depth_m, fx, fy, std::max(1, static_cast<int>(face_width_px / 4.0)), &depths_);
   if (!(z_face > 0.0)) {
     fail(common::Failure::kTooFewPoints, "no depth at the face");
     return;
@@ -307,7 +249,7 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
   }
   const double H = user->height_m;
   out->height_m = H;
-  const UserScale scale{intrinsics_.fx / z_face, H};
+  const UserScale scale{rays_.camera().fx_px / z_face, H};
 
   const cv::Rect window(static_cast<int>(face.centre_px.x() - scale.Px(options_.window_half_width_h)),
                         static_cast<int>(face.centre_px.y() - scale.Px(options_.window_above_h)),
@@ -360,12 +302,14 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
     // chosen among those, and among all only when no gated pair scores.
     const bool tracking = user->shoulder[0].initialised() && user->missed <= options_.max_missed_frames;
     if (tracking) {
+      // Each side predicted once, on copies: the filters themselves move in Update below.
+      ShoulderFilter predicted[2] = {user->shoulder[0], user->shoulder[1]};
+      predicted[0].Predict(time_s);
+      predicted[1].Predict(time_s);
       gated_.assign(detection->candidates.size(), false);
       for (std::size_t k = 0; k < detection->candidates.size(); ++k) {
         const ShoulderCandidate& c = detection->candidates[k];
-        ShoulderFilter predicted = user->shoulder[c.image_side < 0 ? 1 : 0];
-        predicted.Predict(time_s);
-        gated_[k] = predicted.Mahalanobis2(c.sphere.centre_m) <= options_.filter.gate_chi2;
+        gated_[k] = predicted[c.image_side < 0 ? 1 : 0].Mahalanobis2(c.sphere.centre_m) <= options_.filter.gate_chi2;
       }
       pair = ChoosePair(detection->candidates, face_m, H, options_.pairs, &gated_);
     }
@@ -453,7 +397,7 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
         if (b.blob_class != want || b.face_track_id != face_blob.track_id) continue;
         const int hx = static_cast<int>(std::lround(b.centre_px.x())), hy = static_cast<int>(std::lround(b.centre_px.y()));
         if (hx < 0 || hy < 0 || hx >= depth_m.cols || hy >= depth_m.rows) continue;
-        const double z = MedianDepth(depth_m, hx, hy, 2, &depths);
+        const double z = MedianDepth(depth_m, hx, hy, 2, &depths_);
         if (z > 0.0) hand_m = rays_.Point(hx, hy, z);
       }
       FitArm(side, side == 0 ? left_m : right_m, up_m, H, hand_m, face_m, depth_m, silhouette, torso, T_world_camera,
@@ -470,7 +414,7 @@ void TorsoTracker::AppendUserPointsNear(const Eigen::Vector3d& centre_m, double 
   const std::optional<Eigen::Vector2d> c = rays_.camera().Project(centre_m);
   if (!c) return;
   // The sphere's image is at most its radius over the depth of its nearest point wide.
-  const double r_px = reach_m * intrinsics_.fx / std::max(0.3, centre_m.z() - reach_m);
+  const double r_px = reach_m * rays_.camera().fx_px / std::max(0.3, centre_m.z() - reach_m);
   const int x0 = std::max(0, static_cast<int>(c->x() - r_px)), x1 = std::min(depth_m.cols - 1, static_cast<int>(c->x() + r_px));
   const int y0 = std::max(0, static_cast<int>(c->y() - r_px)), y1 = std::min(depth_m.rows - 1, static_cast<int>(c->y() + r_px));
   for (int y = y0; y <= y1; y += stride) {
@@ -523,7 +467,8 @@ bool TorsoTracker::FitTorso(const Eigen::Vector3d& right_m, const Eigen::Vector3
   const int y1 = std::min(depth_m.rows - 1, static_cast<int>(std::ceil(hi.y())));
   const int gw = x1 >= x0 ? (x1 - x0) / step + 1 : 0, gh = y1 >= y0 ? (y1 - y0) / step + 1 : 0;
   grid_.assign(static_cast<std::size_t>(gw) * static_cast<std::size_t>(gh), -1);
-  std::vector<float> grid_z(grid_.size(), 0.0f);
+  grid_z_.assign(grid_.size(), 0.0f);
+  std::vector<float>& grid_z = grid_z_;
   const std::optional<Eigen::Vector2d> chest = rays_.camera().Project(mid - up * (0.08 * H));
   int seed = -1;
   double seed_d2 = std::numeric_limits<double>::infinity();

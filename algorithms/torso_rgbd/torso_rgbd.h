@@ -193,11 +193,10 @@ class TorsoTracker {
     bool height_fixed = false;
     ShoulderFilter shoulder[2];  ///< the user's 0 left, 1 right
     int missed = 0;              ///< consecutive frames without a pair that reached the filters
-    int last_face_frame = -1;
     bool has_yaw = false;  ///< a yaw was reported: last_yaw_rad at last_yaw_time_s
     double last_yaw_rad = 0.0, last_yaw_time_s = 0.0;
     int last_seen_frame = -1;
-    User(const ShoulderFilterOptions& o, const Intrinsics& k) : shoulder{ShoulderFilter(o, k), ShoulderFilter(o, k)} {}
+    User(const ShoulderFilterOptions& o, const common::PinholeCamera& k) : shoulder{ShoulderFilter(o, k), ShoulderFilter(o, k)} {}
   };
   void ProcessUser(double time_s, const skin_tracker::ClassifiedBlob& face, const cv::Mat& depth_m,
                    const Eigen::Isometry3d& T_world_camera, User* user, UserResult* out);
@@ -220,7 +219,6 @@ class TorsoTracker {
   SilhouetteExtractor silhouettes_;
   ShoulderDetector detector_;
   CameraRays rays_;
-  Intrinsics intrinsics_;
   std::map<int, User> users_;
   std::map<int, int> face_frames_;  ///< track id -> last frame it was classified a face
   std::vector<UserResult> results_;
@@ -229,6 +227,8 @@ class TorsoTracker {
   const ShoulderDetection* last_detection_ = nullptr;
   const std::vector<skin_tracker::ClassifiedBlob>* blobs_ = nullptr;
   std::vector<Eigen::Vector3d> points_, torso_points_;
+  // Per-frame buffers, reused: depths about a face or hand, the torso grid and its depths.
+  std::vector<float> depths_, grid_z_;
   std::vector<int> grid_, stack_;
   std::vector<bool> gated_;
 };

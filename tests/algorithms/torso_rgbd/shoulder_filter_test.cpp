@@ -17,17 +17,16 @@ namespace {
 
 // Deliberately unequal focal lengths and an off-centre principal point, so that a swapped fx
 // and fy or cx and cy shows.
-Intrinsics TestIntrinsics() { return Intrinsics{585.0, 570.0, 321.3, 236.8}; }
-
-common::PinholeCamera TestCamera() {
+common::PinholeCamera TestIntrinsics() {
   common::PinholeCamera c;
-  const Intrinsics k = TestIntrinsics();
-  c.fx_px = k.fx;
-  c.fy_px = k.fy;
-  c.cx_px = k.cx;
-  c.cy_px = k.cy;
+  c.fx_px = 585.0;
+  c.fy_px = 570.0;
+  c.cx_px = 321.3;
+  c.cy_px = 236.8;
   return c;
 }
+
+common::PinholeCamera TestCamera() { return TestIntrinsics(); }
 
 const std::vector<Eigen::Vector3d> kPoints = {
     {0.2, -0.3, 2.2}, {-0.5, 0.4, 1.1}, {0.0, 0.0, 3.5}, {1.2, -0.8, 4.0}, {-0.05, 0.6, 0.8}};
@@ -70,7 +69,7 @@ TEST(ShoulderFilterTest, TheGatesDistanceRightAfterStartIsTheNoiseModelInClosedF
   //   depth:    dz^2 / (sz(Z)^2 + sz(Z + dz)^2),   sz(z) = depth_sigma_m + depth_sigma_per_m2 z^2
   //   sideways: du^2 / ((fx / Z)^2 sxy^2 + sp^2),  du = fx dx / Z,  sxy = sp Z / fx + sz(Z) / 2.
   const ShoulderFilterOptions o;
-  const Intrinsics k = TestIntrinsics();
+  const common::PinholeCamera k = TestIntrinsics();
   const auto sz = [&](double z) { return o.depth_sigma_m + o.depth_sigma_per_m2 * z * z; };
   for (const double Z : {1.0, 2.5, 4.5}) {
     ShoulderFilter filter(o, k);
@@ -86,8 +85,8 @@ TEST(ShoulderFilterTest, TheGatesDistanceRightAfterStartIsTheNoiseModelInClosedF
     const double dz = 0.15;
     EXPECT_NEAR(filter.Mahalanobis2(p + Eigen::Vector3d(0, 0, dz)), dz * dz / (sz(Z) * sz(Z) + sz(Z + dz) * sz(Z + dz)),
                 1e-9);
-    const double dx = 0.03, du = k.fx * dx / Z, sxy = o.pixel_sigma_px * Z / k.fx + 0.5 * sz(Z);
-    const double s_uu = (k.fx / Z) * (k.fx / Z) * sxy * sxy + o.pixel_sigma_px * o.pixel_sigma_px;
+    const double dx = 0.03, du = k.fx_px * dx / Z, sxy = o.pixel_sigma_px * Z / k.fx_px + 0.5 * sz(Z);
+    const double s_uu = (k.fx_px / Z) * (k.fx_px / Z) * sxy * sxy + o.pixel_sigma_px * o.pixel_sigma_px;
     EXPECT_NEAR(filter.Mahalanobis2(p + Eigen::Vector3d(dx, 0, 0)), du * du / s_uu, 1e-9);
   }
   // What that means: the same 15 cm jump in depth is an outlier at 1 m and not at 4.5 m, where
@@ -110,11 +109,11 @@ struct Track {
 };
 
 Eigen::Vector3d Measured(const Eigen::Vector3d& p, double pixel_sigma, double depth_sigma, common::Random* random) {
-  const Intrinsics k = TestIntrinsics();
-  const double u = k.fx * p.x() / p.z() + k.cx + random->Normal() * pixel_sigma;
-  const double v = k.fy * p.y() / p.z() + k.cy + random->Normal() * pixel_sigma;
+  const common::PinholeCamera k = TestIntrinsics();
+  const double u = k.fx_px * p.x() / p.z() + k.cx_px + random->Normal() * pixel_sigma;
+  const double v = k.fy_px * p.y() / p.z() + k.cy_px + random->Normal() * pixel_sigma;
   const double z = p.z() + random->Normal() * depth_sigma;
-  return {(u - k.cx) / k.fx * z, (v - k.cy) / k.fy * z, z};
+  return {(u - k.cx_px) / k.fx_px * z, (v - k.cy_px) / k.fy_px * z, z};
 }
 
 TEST(ShoulderFilterTest, FollowsAConstantVelocityShoulderThroughTheNoise) {
