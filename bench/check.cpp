@@ -1,5 +1,6 @@
 #include "bench/check.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -155,7 +156,10 @@ CheckSummary CheckAgainstBaseline(const RunFolder& run, const RunFolder& baselin
     const json* bt = FindTiming(baseline.timing, scenario, estimator);
     const json* rt = FindTiming(run.timing, scenario, estimator);
     if (const double b = RelativeCost(bt), c = RelativeCost(rt); !std::isnan(b) && !std::isnan(c)) {
-      if (b > 0) {
+      // A cost below 1 % of the reference workload (a detector replaying its channel: a few
+      // microseconds a frame) is below what per-frame timing resolves; its ratio is noise.
+      constexpr double kLeastTimedRelativeCost = 0.01;
+      if (b > 0 && std::max(b, c) >= kLeastTimedRelativeCost) {
         CheckRow row{scenario, estimator, "speed.relative_cost", b, c, c / b - 1.0,
                      config.speed_tolerance_ratio - 1.0, false, "speed"};
         if (c / b > config.speed_tolerance_ratio) {
