@@ -122,7 +122,7 @@ SplineSamples FitClosedSpline(const std::vector<Eigen::Vector2d>& outline, int n
 
 const Silhouette& SilhouetteExtractor::Extract(const cv::Mat& depth_m, const Eigen::Vector2d& seed_px,
                                                double seed_depth_m, const cv::Rect& window_in,
-                                               double face_width_px) {
+                                               double face_width_px, const BodySeed* body_seed) {
   Silhouette& s = result_;
   s.ok = false;
   s.failure.clear();
@@ -145,48 +145,62 @@ const Silhouette& SilhouetteExtractor::Extract(const cv::Mat& depth_m, const Eig
   const float low = static_cast<float>(seed_depth_m - options_.depth_band_m);
   const float high = static_cast<float>(seed_depth_m + options_.depth_band_m);
   auto inside = [&](float z) { return z > 0.0f && z >= low && z <= high; };
-  // The seed pixel itself may be a hole: start from the nearest valid pixel in a small box.
-  int start_x = -1, start_y = -1;
-  for (int r = 0; r <= 3 && start_x < 0; ++r) {
-    for (int dy = -r; dy <= r && start_x < 0; ++dy) {
-      for (int dx = -r; dx <= r; ++dx) {
-        const int x = sx + dx, y = sy + dy;
-        if (!window.contains(cv::Point(x, y))) continue;
-        const float z = depth_m.at<float>(y, x);
-        if (inside(z) && std::abs(z - seed_depth_m) < options_.max_depth_step_m * 4) {
-          start_x = x;
-          start_y = y;
-          break;
+  // A seed pixel may be a hole: start from the nearest valid pixel in a small box whose depth
+  // is within `tolerance` of the seed's.
+  auto find_start = [&](int cx, int cy, double depth, double tolerance, int radius) -> int {
+    for (int r = 0; r <= radius; ++r) {
+      for (int dy = -r; dy <= r; ++dy) {
+        for (int dx = -r; dx <= r; ++dx) {
+          if (std::max(std::abs(dx), std::abs(dy)) != r) continue;
+          const int x = cx + dx, y = cy + dy;
+          if (!window.contains(cv::Point(x, y))) continue;
+          const float z = depth_m.at<float>(y, x);
+          if (inside(z) && std::abs(z - depth) < tolerance) return y * depth_m.cols + x;
         }
       }
     }
-  }
-  if (start_x < 0) {
+    return -1;
+  };
+  const int face_start = find_start(sx, sy, seed_depth_m, options_.max_depth_step_m * 4, 3);
+  if (face_start < 0) {
     s.failure = "no depth at the face";
     return s;
   }
-  stack_.clear();
-  stack_.push_back(start_y * depth_m.cols + start_x);
-  s.mask.at<std::uint8_t>(start_y, start_x) = 255;
   const int x0 = window.x, x1 = window.x + window.width, y0 = window.y, y1 = window.y + window.height;
   int area = 0;
-  while (!stack_.empty()) {
-    const int idx = stack_.back();
-    stack_.pop_back();
-    ++area;
-    const int x = idx % depth_m.cols, y = idx / depth_m.cols;
-    const float z = depth_m.at<float>(y, x);
-    const float step = static_cast<float>(options_.max_depth_step_m + options_.depth_step_per_m2 * z * z);
-    const int nx[4] = {x - 1, x + 1, x, x};
-    const int ny[4] = {y, y, y - 1, y + 1};
-    for (int k = 0; k < 4; ++k) {
-      if (nx[k] < x0 || nx[k] >= x1 || ny[k] < y0 || ny[k] >= y1) continue;
-      std::uint8_t& m = s.mask.at<std::uint8_t>(ny[k], nx[k]);
-      if (m) continue;
-      const float zn = depth_m.at<float>(ny[k], nx[k]);
-      if (!inside(zn) || std::abs(zn - z) > step) continue;
-      m = 255;
-      stack_.push_back(ny[k] * depth_m.cols + nx[k]);
+  auto flood = [&](int start) {
+    stack_.assign(1, start);
+    s.mask.at<std::uint8_t>(start / depth_m.cols, start % depth_m.cols) = 255;
+    while (!stack_.empty()) {
+      const int idx = stack_.back();
+      stack_.pop_back();
+      ++area;
+      const int x = idx % depth_m.cols, y = idx / depth_m.cols;
+      const float z = depth_m.at<float>(y, x);
+      const float step = static_cast<float>(options_.max_depth_step_m + options_.depth_step_per_m2 * z * z);
+      const int nx[4] = {x - 1, x + 1, x, x};
+      const int ny[4] = {y, y, y - 1, y + 1};
+      for (int k = 0; k < 4; ++k) {
+        if (nx[k] < x0 || nx[k] >= x1 || ny[k] < y0 || ny[k] >= y1) continue;
+        std::uint8_t& m = s.mask.at<std::uint8_t>(ny[k], nx[k]);
+        if (m) continue;
+        const float zn = depth_m.at<float>(ny[k], nx[k]);
+        if (!inside(zn) || std::abs(zn - z) > step) continue;
+        m = 255;
+        stack_.push_back(ny[k] * depth_m.cols + nx[k]);
+      }
+    }
+  };
+  flood(face_start);
+  if (body_seed) {
+    const int bx = static_cast<int>(std::lround(body_seed->px.x())), by = static_cast<int>(std::lround(body_seed->px.y()));
+    const int body_start = find_start(bx, by, body_seed->depth_m, body_seed->tolerance_m, 3);
+    if (body_start >= 0 && !s.mask.at<std::uint8_t>(body_start / depth_m.cols, body_start % depth_m.cols)) {
+      flood(body_start);
+      // The head and the body touch across the sensor's dropout at the jump between them (a
+      // band of a pixel or two on each side): a closing joins them into one outline.
+      const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5));
+      cv::morphologyEx(s.mask(window), s.mask(window), cv::MORPH_CLOSE, kernel);
     }
   }
   s.area_px = area;

@@ -61,8 +61,20 @@ class SilhouetteExtractor {
   /// The connected depth component that holds `seed_px` (depth seed_depth_m) within `window`,
   /// its outline and the outline's spline and curvature. face_width_px scales the spline and
   /// the curvature. The result refers to buffers of this extractor, valid until the next call.
+  ///
+  /// A tracked user's body may join in as a second seed: `body_seed_px` where the tracker
+  /// predicts the chest, at about body_seed_depth_m (within body_seed_tolerance_m). Seen side
+  /// on, the near shoulder stands a shoulder's half width in front of the neck and hides it:
+  /// the head's only image neighbours below are the shoulder's top, a depth jump larger than
+  /// any step, and the face's component is the head alone. The silhouette is then the union of
+  /// the two components (both within the face's depth band).
+  struct BodySeed {
+    Eigen::Vector2d px = Eigen::Vector2d::Zero();
+    double depth_m = 0.0;
+    double tolerance_m = 0.0;
+  };
   const Silhouette& Extract(const cv::Mat& depth_m, const Eigen::Vector2d& seed_px, double seed_depth_m,
-                            const cv::Rect& window, double face_width_px);
+                            const cv::Rect& window, double face_width_px, const BodySeed* body_seed = nullptr);
 
  private:
   SilhouetteOptions options_;

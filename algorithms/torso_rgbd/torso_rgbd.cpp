@@ -87,6 +87,7 @@ bool Options::IsValid(std::string* error) const {
   if (!(window_half_width_h > 0.0) || !(window_above_h > 0.0) || !(window_below_h > 0.0)) {
     return Fail(error, "window_half_width_h, window_above_h and window_below_h must be > 0");
   }
+  if (!(body_seed_tolerance_m > 0.0)) return Fail(error, "body_seed_tolerance_m must be > 0");
   if (!(torso_half_width_h > 0.0) || !(torso_half_length_h > 0.0) || !(torso_half_depth_h > 0.0)) {
     return Fail(error, "torso_half_width_h, torso_half_length_h and torso_half_depth_h must be > 0");
   }
@@ -104,7 +105,13 @@ bool Options::IsValid(std::string* error) const {
   if (!(max_turn_rate_dps > 0.0) || !(turn_margin_deg >= 0.0)) {
     return Fail(error, "max_turn_rate_dps must be > 0 and turn_margin_deg >= 0");
   }
-  if (max_missed_frames < 0 || face_memory_frames < 0) return Fail(error, "max_missed_frames and face_memory_frames must be >= 0");
+  if (!(reacquire_memory_s >= 0.0)) return Fail(error, "reacquire_memory_s must be >= 0");
+  if (!(pair_width_tolerance > 0.0) || !(max_pair_turn_deg > 0.0)) {
+    return Fail(error, "pair_width_tolerance and max_pair_turn_deg must be > 0");
+  }
+  if (max_missed_frames < 0 || face_memory_frames < 0 || face_memory_max_frames < 0) {
+    return Fail(error, "max_missed_frames, face_memory_frames and face_memory_max_frames must be >= 0");
+  }
   return true;
 }
 
@@ -120,6 +127,8 @@ std::vector<common::OptionField> Options::Fields() {
       {"window_half_width_h", "fraction of H", "silhouette window: to each side of the face", &window_half_width_h},
       {"window_above_h", "fraction of H", "silhouette window: above the face centre", &window_above_h},
       {"window_below_h", "fraction of H", "silhouette window: below the face centre", &window_below_h},
+      {"body_seed_tolerance_m", "m", "a tracked user's predicted chest seeds the silhouette within this depth",
+       &body_seed_tolerance_m},
       {"torso_half_width_h", "fraction of H", "torso ellipsoid's start: half width", &torso_half_width_h},
       {"torso_half_length_h", "fraction of H", "torso ellipsoid's start: half length", &torso_half_length_h},
       {"torso_half_depth_h", "fraction of H", "torso ellipsoid's start: half depth", &torso_half_depth_h},
@@ -139,8 +148,14 @@ std::vector<common::OptionField> Options::Fields() {
       {"max_turn_rate_dps", "deg/s", "a torso yaw changing faster than this (plus the margin) is refused", &max_turn_rate_dps},
       {"turn_margin_deg", "deg", "a torso yaw may always change by this much", &turn_margin_deg},
       {"max_missed_frames", "frames", "frames of predicted shoulders before a user is not reported", &max_missed_frames},
+      {"pair_width_tolerance", "", "a tracked pair's width may differ from the user's by this fraction", &pair_width_tolerance},
+      {"max_pair_turn_deg", "deg", "a tracked pair may turn this far from the prediction", &max_pair_turn_deg},
+      {"reacquire_memory_s", "s", "a user lost this recently is found again only by a pair the turn rate allows",
+       &reacquire_memory_s},
       {"face_memory_frames", "frames", "a face track stays a face through this many frames classified otherwise",
        &face_memory_frames},
+      {"face_memory_max_frames", "frames", "plus the frames it was classified a face, up to this many",
+       &face_memory_max_frames},
   };
   common::AppendOptionFields("silhouette.", silhouette.Fields(), &f);
   common::AppendOptionFields("shoulders.", shoulders.Fields(), &f);
@@ -187,12 +202,15 @@ const std::vector<UserResult>& TorsoTracker::Process(double time_s, const cv::Ma
   const skin_tracker::SkinFrame& frame = skin_.Process(time_s, bgr);
   blobs_ = &frame.blobs;
   for (const skin_tracker::ClassifiedBlob& b : frame.blobs) {
-    if (b.blob_class == common::BlobClass::kFace) face_frames_[b.track_id] = frame_;
+    if (b.blob_class == common::BlobClass::kFace) {
+      FaceHistory& h = face_frames_[b.track_id];
+      h.last_frame = frame_;
+      ++h.face_frames;
+    }
   }
   for (const skin_tracker::ClassifiedBlob& b : frame.blobs) {
     if (b.blob_class == common::BlobClass::kObject) continue;
-    const auto seen = face_frames_.find(b.track_id);
-    if (seen == face_frames_.end() || frame_ - seen->second > options_.face_memory_frames) continue;
+    if (!RememberedFace(b.track_id)) continue;
     User& user = users_.try_emplace(b.track_id, options_.filter, camera).first->second;
     user.last_seen_frame = frame_;
     UserResult& out = results_.emplace_back();
@@ -204,9 +222,33 @@ const std::vector<UserResult>& TorsoTracker::Process(double time_s, const cv::Ma
     it = frame_ - it->second.last_seen_frame > 4 * options_.face_memory_frames + 1 ? users_.erase(it) : std::next(it);
   }
   for (auto it = face_frames_.begin(); it != face_frames_.end();) {
-    it = frame_ - it->second > 4 * options_.face_memory_frames + 1 ? face_frames_.erase(it) : std::next(it);
+    it = frame_ - it->second.last_frame > 4 * options_.face_memory_frames + options_.face_memory_max_frames + 1
+             ? face_frames_.erase(it)
+             : std::next(it);
   }
   return results_;
+}
+
+bool PairFitsTrack(const Eigen::Vector3d& lateral_m, const Eigen::Vector3d& reference_m, const Eigen::Vector3d& up,
+                   double shoulder_width_m, double width_tolerance, double max_turn_deg) {
+  if (shoulder_width_m > 0.0 && std::abs(lateral_m.norm() - shoulder_width_m) > width_tolerance * shoulder_width_m) {
+    return false;
+  }
+  const Eigen::Vector3d a = lateral_m - lateral_m.dot(up) * up, b = reference_m - reference_m.dot(up) * up;
+  if (a.norm() < 1e-6 || b.norm() < 1e-6) return true;  // a vertical pair has no direction to compare
+  const double turn_deg = common::RadToDeg(std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)));
+  return turn_deg <= max_turn_deg;
+}
+
+bool TorsoTracker::RememberedFace(int track_id) const {
+  const auto seen = face_frames_.find(track_id);
+  if (seen == face_frames_.end()) return false;
+  const int memory = options_.face_memory_frames + std::min(seen->second.face_frames, options_.face_memory_max_frames);
+  return frame_ - seen->second.last_frame <= memory;
+}
+
+bool TorsoTracker::Alive(const User& user) const {
+  return user.shoulder[0].initialised() && user.missed <= options_.max_missed_frames;
 }
 
 void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob& face_blob, const cv::Mat& depth_m,
@@ -255,7 +297,22 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
                         static_cast<int>(face.centre_px.y() - scale.Px(options_.window_above_h)),
                         static_cast<int>(2.0 * scale.Px(options_.window_half_width_h)) + 1,
                         static_cast<int>(scale.Px(options_.window_above_h) + scale.Px(options_.window_below_h)) + 1);
-  const Silhouette& silhouette = silhouettes_.Extract(depth_m, face.centre_px, z_face, window, face_width_px);
+  // A tracked user's predicted chest seeds the silhouette too (side on, the near shoulder hides
+  // the neck and the head's component alone is the face's).
+  const bool tracking = Alive(*user);
+  ShoulderFilter predicted[2] = {user->shoulder[0], user->shoulder[1]};
+  std::optional<SilhouetteExtractor::BodySeed> body_seed;
+  if (tracking) {
+    // Each side predicted once, on copies: the filters themselves move in Update below.
+    predicted[0].Predict(time_s);
+    predicted[1].Predict(time_s);
+    const Eigen::Vector3d chest_m = 0.5 * (predicted[0].position_m() + predicted[1].position_m()) - up_m * (0.08 * H);
+    if (const std::optional<Eigen::Vector2d> px = rays_.camera().Project(chest_m)) {
+      body_seed = SilhouetteExtractor::BodySeed{*px, chest_m.z(), options_.body_seed_tolerance_m};
+    }
+  }
+  const Silhouette& silhouette = silhouettes_.Extract(depth_m, face.centre_px, z_face, window, face_width_px,
+                                                      body_seed ? &*body_seed : nullptr);
   last_silhouette_ = &silhouette;
   if (silhouette.ok) {
     // A face is the top of its user: above its centre only the head (a hand at the chest that the
@@ -279,8 +336,7 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
     // believes more is the user's face, and this one a hand beside it.
     for (const skin_tracker::ClassifiedBlob& other : *blobs_) {
       if (other.track_id == face_blob.track_id || other.blob_class == common::BlobClass::kObject) continue;
-      const auto seen = face_frames_.find(other.track_id);
-      if (seen == face_frames_.end() || frame_ - seen->second > options_.face_memory_frames) continue;
+      if (!RememberedFace(other.track_id)) continue;
       const int ox = static_cast<int>(std::lround(other.mean_px.x())), oy = static_cast<int>(std::lround(other.mean_px.y()));
       if (ox < 0 || oy < 0 || ox >= depth_m.cols || oy >= depth_m.rows || !silhouette.mask.at<std::uint8_t>(oy, ox)) continue;
       // Two users side by side whose silhouettes touch are both faces with a high belief.
@@ -300,12 +356,7 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
     out->shoulder_candidates = static_cast<int>(detection->candidates.size());
     // A tracked user's filters first admit the candidates within their gates: the pair is
     // chosen among those, and among all only when no gated pair scores.
-    const bool tracking = user->shoulder[0].initialised() && user->missed <= options_.max_missed_frames;
     if (tracking) {
-      // Each side predicted once, on copies: the filters themselves move in Update below.
-      ShoulderFilter predicted[2] = {user->shoulder[0], user->shoulder[1]};
-      predicted[0].Predict(time_s);
-      predicted[1].Predict(time_s);
       gated_.assign(detection->candidates.size(), false);
       for (std::size_t k = 0; k < detection->candidates.size(); ++k) {
         const ShoulderCandidate& c = detection->candidates[k];
@@ -315,15 +366,33 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
     }
     if (!pair.found) pair = ChoosePair(detection->candidates, face_m, H, options_.pairs);
     out->pair = pair;
+    // A tracked user's shoulders are one rigid pair: a pair much wider or narrower than the
+    // user's shoulders, or turned further than a frame allows from the prediction, is two
+    // outline points that are not both shoulders (seen side on, the back's or the chest's
+    // curve takes the far shoulder's place).
+    // A user lost a moment ago is held to the same: the pair found again may turn from the
+    // last measured one by what the turn rate allows in the time since.
+    const double since_s = time_s - user->last_measured_s;
+    const bool recent = user->shoulder[0].initialised() && since_s <= options_.reacquire_memory_s;
+    if (pair.found && (tracking || recent)) {
+      const Eigen::Vector3d lateral = detection->candidates[static_cast<std::size_t>(pair.left)].sphere.centre_m -
+                                      detection->candidates[static_cast<std::size_t>(pair.right)].sphere.centre_m;
+      const Eigen::Vector3d reference =
+          tracking ? Eigen::Vector3d(predicted[0].position_m() - predicted[1].position_m()) : user->last_lateral_m;
+      const double max_turn_deg = tracking ? options_.max_pair_turn_deg
+                                           : options_.turn_margin_deg + options_.max_turn_rate_dps * since_s;
+      if (!PairFitsTrack(lateral, reference, up_m, user->shoulder_width_m, options_.pair_width_tolerance, max_turn_deg)) {
+        pair = ShoulderPair{};
+      }
+    }
   }
 
   // The EKFs: measured with the chosen pair, else predicted.
   bool measured = false;
-  const bool lost = !user->shoulder[0].initialised() || user->missed > options_.max_missed_frames;
   if (pair.found) {
     const Eigen::Vector3d left = detection->candidates[static_cast<std::size_t>(pair.left)].sphere.centre_m;
     const Eigen::Vector3d right = detection->candidates[static_cast<std::size_t>(pair.right)].sphere.centre_m;
-    if (lost) {
+    if (!tracking) {
       user->shoulder[0].Start(time_s, left);
       user->shoulder[1].Start(time_s, right);
       measured = true;
@@ -332,13 +401,24 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
       const bool r = user->shoulder[1].Update(time_s, right);
       measured = l || r;
     }
-  } else if (!lost) {
+    // The user's shoulder width from pairs that face the camera (seen at a slant the sphere
+    // centres' depth noise makes the separation noisier).
+    const Eigen::Vector3d lateral = left - right;
+    const double facing = std::abs(lateral.normalized().dot(face_m.normalized()));
+    if (measured && facing < std::sin(common::DegToRad(30.0))) {
+      user->shoulder_width_m = user->shoulder_width_m > 0.0 ? 0.9 * user->shoulder_width_m + 0.1 * lateral.norm() : lateral.norm();
+    }
+  } else if (tracking) {
     user->shoulder[0].Predict(time_s);
     user->shoulder[1].Predict(time_s);
   }
   user->missed = measured ? 0 : user->missed + 1;
+  if (measured) {
+    user->last_measured_s = time_s;
+    user->last_lateral_m = user->shoulder[0].position_m() - user->shoulder[1].position_m();
+  }
   out->pair_measured = measured;
-  if (!user->shoulder[0].initialised() || user->missed > options_.max_missed_frames) {
+  if (!Alive(*user)) {
     if (!silhouette.ok) {
       fail(common::Failure::kTooFewPoints, "silhouette: " + silhouette.failure);
     } else {
@@ -359,8 +439,11 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
 
   // Yaw, pitch and roll of the torso in the world.
   const Ellipsoid& torso = out->torso;
+  // The front is the side the tracked shoulders face (left to right crossed with up), not
+  // the side towards the camera: turned near 90 degrees, the fitted axis swings either side
+  // of the line of sight, and facing it to the camera would report the opposite turn.
   Eigen::Vector3d forward = torso.Axis(2);
-  if (forward.dot(-torso.centre_m) < 0.0) forward = -forward;
+  if (forward.dot((left_m - right_m).cross(up_m)) < 0.0) forward = -forward;
   Eigen::Vector3d up_axis = torso.Axis(1);
   if (up_axis.dot(up_m) < 0.0) up_axis = -up_axis;
   const Eigen::Vector3d forward_w = R_wc * forward, up_w = R_wc * up_axis;
@@ -442,10 +525,21 @@ bool TorsoTracker::FitTorso(const Eigen::Vector3d& right_m, const Eigen::Vector3
   start.centre_m = mid - up * (options_.torso_centre_below_shoulders_h * H);
   start.semi_axes_m = Eigen::Vector3d(options_.torso_half_width_h, options_.torso_half_length_h, options_.torso_half_depth_h) * H;
 
-  // The sampling quadrilateral in the image.
+  // The sampling quadrilateral in the image: the torso's width as the camera sees it, from
+  // the shoulders (brought inwards off the arms) down. Turned by yaw, the chest's half width a
+  // (along `lateral`) and half depth c (along `forward`) project across the line of sight w as
+  // sqrt((a w.l)^2 + (c w.f)^2): the shoulder segment facing the camera, the torso's depth side
+  // on, where the shoulders overlap in the image and a quad between them would be empty.
   const double inset = options_.torso_sample_inset_h * H, length = options_.torso_sample_length_h * H;
-  const Eigen::Vector3d corners[4] = {right_m + lateral * inset, left_m - lateral * inset,
-                                      left_m - lateral * inset - up * length, right_m + lateral * inset - up * length};
+  Eigen::Vector3d across = mid.normalized().cross(up);
+  if (across.norm() < 1e-6) across = lateral;
+  across.normalize();
+  if (across.dot(lateral) < 0.0) across = -across;
+  const double half_width = std::max(0.0, 0.5 * (left_m - right_m).norm() - inset);
+  const double half_depth = options_.torso_half_depth_h * H;
+  const double half_extent = std::hypot(half_width * across.dot(lateral), half_depth * across.dot(forward));
+  const Eigen::Vector3d corners[4] = {mid - across * half_extent, mid + across * half_extent,
+                                      mid + across * half_extent - up * length, mid - across * half_extent - up * length};
   Eigen::Vector2d quad[4];
   for (int i = 0; i < 4; ++i) {
     const std::optional<Eigen::Vector2d> p = rays_.camera().Project(corners[i]);

@@ -91,6 +91,11 @@ struct Options {
   double window_above_h = 0.5;
   double window_below_h = 0.5;
 
+  /// A tracked user's predicted chest seeds the silhouette as well as the face, when a pixel
+  /// near its projection has a depth within this of the prediction's (the joints' depth, behind
+  /// the chest's surface by up to its half depth, plus a frame's motion). Metres.
+  double body_seed_tolerance_m = 0.25;
+
   /// The torso ellipsoid's start: semi-axes (half width, half length, half depth) and its
   /// centre below the shoulders' midpoint. Fractions of H (the avatar's chest: 0.35 H wide,
   /// 0.13 H deep; shoulders to hips 0.29 H).
@@ -126,15 +131,33 @@ struct Options {
   /// Plausibility (not in the paper): a user's torso yaw may differ from the last one reported
   /// by at most turn_margin_deg plus max_turn_rate_dps times the time since; a larger change
   /// is refused ("implausible"). Seen side on, a user's shoulders overlap in the image and the
-  /// pair can come out swapped, which turns the torso by 150 degrees in a frame.
-  double max_turn_rate_dps = 300.0;
+  /// pair can come out swapped, which turns the torso by 150 degrees in a frame. A person
+  /// turning in place to face a robot turns at up to about 90 deg/s (the motion clips' turns
+  /// peak at 84); faster turns are refused for a few frames until the gate has caught up.
+  /// Measured on the six test cases: 300 deg/s gives sigma_E 8.2 deg, 200 7.0, 150 6.1, 120
+  /// 5.7, with DP within 0.1 point.
+  double max_turn_rate_dps = 120.0;
   double turn_margin_deg = 20.0;
   /// Frames a user's shoulders are predicted without a measured pair before the user is no
   /// longer reported (the EKF carries a shoulder through a few frames of occlusion).
   int max_missed_frames = 6;
+  /// A tracked user's pair is refused when its width differs from the user's shoulder width
+  /// by more than this fraction of it, or its horizontal direction turns by more than
+  /// max_pair_turn_deg from the predicted pair's.
+  double pair_width_tolerance = 0.2;
+  double max_pair_turn_deg = 30.0;
+  /// A user whose filters were lost at most this long ago is found again only by a pair of
+  /// the user's width turned from the last measured one by at most turn_margin_deg plus
+  /// max_turn_rate_dps times the time since. Seconds.
+  double reacquire_memory_s = 1.0;
   /// A track classified as a face stays one through this many frames the skin tracker
   /// classifies otherwise (a face turned to the side shows less of its shape).
   int face_memory_frames = 30;
+  /// ... plus as many frames as the track was classified a face, up to this many: evidence
+  /// gathered facing the camera outlasts a turn to the side, where the face in profile shows
+  /// little of a face's shape and the skin tracker's belief falls (its geometry is still
+  /// checked every frame: the top of its silhouette, one face per silhouette).
+  int face_memory_max_frames = 300;
 
   bool IsValid(std::string* error) const;
   std::vector<common::OptionField> Fields();
@@ -166,6 +189,13 @@ struct UserResult {
   double torso_heading_world_rad = 0.0, torso_pitch_rad = 0.0, torso_roll_rad = 0.0;
 };
 
+/// Whether a shoulder pair (its left - right, camera frame, metres) may be a tracked user's:
+/// its width within width_tolerance (a fraction) of shoulder_width_m (not checked while that
+/// is 0: unknown), and its direction in the horizontal plane (perpendicular to `up`, unit)
+/// turned by at most max_turn_deg from reference_m's (the prediction's left - right).
+bool PairFitsTrack(const Eigen::Vector3d& lateral_m, const Eigen::Vector3d& reference_m, const Eigen::Vector3d& up,
+                   double shoulder_width_m, double width_tolerance, double max_turn_deg);
+
 /// One camera's tracker (the library). Not thread-safe.
 class TorsoTracker {
  public:
@@ -193,11 +223,16 @@ class TorsoTracker {
     bool height_fixed = false;
     ShoulderFilter shoulder[2];  ///< the user's 0 left, 1 right
     int missed = 0;              ///< consecutive frames without a pair that reached the filters
+    double last_measured_s = 0.0;  ///< when a pair last reached the filters
+    Eigen::Vector3d last_lateral_m = Eigen::Vector3d::Zero();  ///< left - right when last measured
+    double shoulder_width_m = 0.0;  ///< running estimate from pairs facing the camera; 0 before
     bool has_yaw = false;  ///< a yaw was reported: last_yaw_rad at last_yaw_time_s
     double last_yaw_rad = 0.0, last_yaw_time_s = 0.0;
     int last_seen_frame = -1;
     User(const ShoulderFilterOptions& o, const common::PinholeCamera& k) : shoulder{ShoulderFilter(o, k), ShoulderFilter(o, k)} {}
   };
+  // The user's filters carry on: started, and a pair measured within max_missed_frames.
+  bool Alive(const User& user) const;
   void ProcessUser(double time_s, const skin_tracker::ClassifiedBlob& face, const cv::Mat& depth_m,
                    const Eigen::Isometry3d& T_world_camera, User* user, UserResult* out);
   bool FitTorso(const Eigen::Vector3d& right_m, const Eigen::Vector3d& left_m, const Eigen::Vector3d& up_m,
@@ -220,7 +255,13 @@ class TorsoTracker {
   ShoulderDetector detector_;
   CameraRays rays_;
   std::map<int, User> users_;
-  std::map<int, int> face_frames_;  ///< track id -> last frame it was classified a face
+  struct FaceHistory {
+    int last_frame = 0;   ///< the last frame the track was classified a face
+    int face_frames = 0;  ///< frames it was classified a face
+  };
+  std::map<int, FaceHistory> face_frames_;  ///< by track id
+  // The track is taken for a face this frame (classified one recently enough).
+  bool RememberedFace(int track_id) const;
   std::vector<UserResult> results_;
   int frame_ = 0;
   const Silhouette* last_silhouette_ = nullptr;

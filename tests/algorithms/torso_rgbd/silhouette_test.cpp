@@ -352,6 +352,48 @@ TEST_F(SilhouetteExtractorTest, OtherFailuresSayWhy) {
   EXPECT_NE(small.failure.find("min_area_px"), std::string::npos) << small.failure;
 }
 
+// Side on, the near shoulder stands in front of the neck: the head's neighbours below are the
+// body's top edge at a depth jump no step joins, and the sensor drops a pixel band along it.
+TEST_F(SilhouetteExtractorTest, ATrackedBodySeedJoinsTheBodyBehindADepthJumpIntoOneOutline) {
+  synthetic::PersonScene side = scene;
+  for (synthetic::PlaneRect& r : side.rects) {
+    if (r.y0 > -0.25) r.z_m = 1.8;  // torso and arms 0.2 m nearer than the neck and head
+  }
+  side.shoulder[0].centre_m.z() = side.shoulder[1].centre_m.z() = 1.8;
+  cv::Mat jumped = side.Depth();
+  // The dropout band: the two rows where the neck meets the body's top edge.
+  const int top_row = static_cast<int>(std::lround(side.Pixel(Eigen::Vector3d(0.0, -0.20, 1.8)).y()));
+  jumped.rowRange(top_row - 1, top_row + 1).setTo(0.0f);
+  const SilhouetteOptions options;
+  ASSERT_GT(0.2, options.max_depth_step_m + options.depth_step_per_m2 * 4.0) << "the jump must be more than a step";
+
+  SilhouetteExtractor extractor{options};
+  const Silhouette& head_only = extractor.Extract(jumped, side.FacePx(), side.FaceDepthM(), window, face_width_px);
+  ASSERT_TRUE(head_only.ok) << head_only.failure;
+  const int head_area = head_only.area_px;
+  const Eigen::Vector2d chest_px = side.Pixel(Eigen::Vector3d(0.0, 0.0, 1.8));
+  EXPECT_EQ(head_only.mask.at<std::uint8_t>(static_cast<int>(chest_px.y()), static_cast<int>(chest_px.x())), 0);
+
+  // The seed is where a tracker predicts the chest: the joints' depth, behind the surface.
+  const SilhouetteExtractor::BodySeed seed{chest_px, 1.9, 0.25};
+  const Silhouette& joined = extractor.Extract(jumped, side.FacePx(), side.FaceDepthM(), window, face_width_px, &seed);
+  ASSERT_TRUE(joined.ok) << joined.failure;
+  EXPECT_EQ(joined.mask.at<std::uint8_t>(static_cast<int>(chest_px.y()), static_cast<int>(chest_px.x())), 255);
+  EXPECT_GT(joined.area_px, 5 * head_area);
+  // One outline around head and body: it reaches from above the face to the window's bottom.
+  double top = 1e9, bottom = -1e9;
+  for (const Eigen::Vector2d& p : joined.points_px) {
+    top = std::min(top, p.y());
+    bottom = std::max(bottom, p.y());
+  }
+  EXPECT_LT(top, side.FacePx().y() - 0.05 * side.Fx() / 2.0);
+  EXPECT_GT(bottom, window.y + window.height - 3);
+
+  // A seed whose depth nothing near it has is no seed: the head alone again.
+  const SilhouetteExtractor::BodySeed far_seed{chest_px, 3.0, 0.25};
+  EXPECT_EQ(extractor.Extract(jumped, side.FacePx(), side.FaceDepthM(), window, face_width_px, &far_seed).area_px, head_area);
+}
+
 TEST(SilhouetteOptionsTest, DefaultsAreValidAndBadValuesAreNamed) {
   std::string error;
   EXPECT_TRUE(SilhouetteOptions{}.IsValid(&error)) << error;

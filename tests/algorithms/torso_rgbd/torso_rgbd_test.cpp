@@ -375,6 +375,30 @@ TEST(TorsoRgbdTest, AUserFacingTheCameraHasTheirShouldersWhereTheyAreAndNoYaw) {
   EXPECT_EQ(valid, 12);
 }
 
+// One rigid pair: a tracked user's pair must be about the user's width and turned no further
+// than the turn allows from the reference (the prediction, or the last measured pair).
+TEST(PairFitsTrackTest, RefusesAPairOfAnotherWidthOrTurnedTooFarAboutTheVertical) {
+  const Eigen::Vector3d up(0.0, -1.0, 0.0);  // the camera's OpenCV frame, level
+  const Eigen::Vector3d reference(0.40, 0.0, 0.0);
+  EXPECT_TRUE(PairFitsTrack(reference, reference, up, 0.40, 0.2, 30.0));
+  // Width: 20 % either way passes, more does not; an unknown width (0) is not checked.
+  EXPECT_TRUE(PairFitsTrack(Eigen::Vector3d(0.47, 0.0, 0.0), reference, up, 0.40, 0.2, 30.0));
+  EXPECT_FALSE(PairFitsTrack(Eigen::Vector3d(0.49, 0.0, 0.0), reference, up, 0.40, 0.2, 30.0));
+  EXPECT_FALSE(PairFitsTrack(Eigen::Vector3d(0.31, 0.0, 0.0), reference, up, 0.40, 0.2, 30.0));
+  EXPECT_TRUE(PairFitsTrack(Eigen::Vector3d(0.60, 0.0, 0.0), reference, up, 0.0, 0.2, 30.0));
+  // Turn about the vertical: 25 degrees passes, 35 does not; a shoulder dropped (the pair
+  // rolled about the line of sight) is no turn.
+  auto turned = [](double deg) {
+    const double a = common::DegToRad(deg);
+    return Eigen::Vector3d(0.40 * std::cos(a), 0.0, 0.40 * std::sin(a));
+  };
+  EXPECT_TRUE(PairFitsTrack(turned(25.0), reference, up, 0.40, 0.2, 30.0));
+  EXPECT_FALSE(PairFitsTrack(turned(35.0), reference, up, 0.40, 0.2, 30.0));
+  EXPECT_FALSE(PairFitsTrack(turned(-35.0), reference, up, 0.40, 0.2, 30.0));
+  EXPECT_FALSE(PairFitsTrack(-reference, reference, up, 0.40, 0.2, 30.0));  // left and right swapped
+  EXPECT_TRUE(PairFitsTrack(Eigen::Vector3d(0.38, 0.12, 0.0), reference, up, 0.40, 0.2, 30.0));
+}
+
 TEST(TorsoRgbdTest, DepthDropoutsNaNsAndInfinitiesDoNotBreakIt) {
   // A Kinect's depth has holes; a converted one may hold NaN or infinity. Every 7th pixel is
   // one of them (0, NaN, +inf in turn): the user is still found, the shoulders still in place
