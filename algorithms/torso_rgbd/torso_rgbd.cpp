@@ -106,6 +106,9 @@ bool Options::IsValid(std::string* error) const {
     return Fail(error, "max_turn_rate_dps must be > 0 and turn_margin_deg >= 0");
   }
   if (!(reacquire_memory_s >= 0.0)) return Fail(error, "reacquire_memory_s must be >= 0");
+  if (!(coast_s >= 0.0) || !(coast_min_yaw_deg >= 0.0) || !(coast_gate_scale >= 1.0)) {
+    return Fail(error, "need coast_s >= 0, coast_min_yaw_deg >= 0 and coast_gate_scale >= 1");
+  }
   if (!(pair_width_tolerance > 0.0) || !(max_pair_turn_deg > 0.0)) {
     return Fail(error, "pair_width_tolerance and max_pair_turn_deg must be > 0");
   }
@@ -152,6 +155,9 @@ std::vector<common::OptionField> Options::Fields() {
       {"max_pair_turn_deg", "deg", "a tracked pair may turn this far from the prediction", &max_pair_turn_deg},
       {"reacquire_memory_s", "s", "a user lost this recently is found again only by a pair the turn rate allows",
        &reacquire_memory_s},
+      {"coast_s", "s", "a user without shoulders coasts on the torso alone this long after the last shoulders", &coast_s},
+      {"coast_min_yaw_deg", "deg", "only a user last turned at least this far coasts", &coast_min_yaw_deg},
+      {"coast_gate_scale", "", "coasting torso points lie inside the last torso scaled by this", &coast_gate_scale},
       {"face_memory_frames", "frames", "a face track stays a face through this many frames classified otherwise",
        &face_memory_frames},
       {"face_memory_max_frames", "frames", "plus the frames it was classified a face, up to this many",
@@ -418,7 +424,14 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
     user->last_lateral_m = user->shoulder[0].position_m() - user->shoulder[1].position_m();
   }
   out->pair_measured = measured;
-  if (!Alive(*user)) {
+  // Shoulders lost: a user seen with shoulders a moment ago coasts on the torso alone.
+  bool coasting = false;
+  if (!Alive(*user) && silhouette.ok && user->has_torso && options_.coast_s > 0.0 &&
+      time_s - user->torso_time_s <= options_.coast_s &&
+      std::abs(common::RadToDeg(user->last_yaw_rad)) >= options_.coast_min_yaw_deg) {
+    coasting = CoastTorso(*user, depth_m, silhouette, out);
+  }
+  if (!Alive(*user) && !coasting) {
     if (!silhouette.ok) {
       fail(common::Failure::kTooFewPoints, "silhouette: " + silhouette.failure);
     } else {
@@ -435,7 +448,10 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
 
   const Eigen::Vector3d left_m = user->shoulder[0].position_m();
   const Eigen::Vector3d right_m = user->shoulder[1].position_m();
-  if (!FitTorso(right_m, left_m, up_m, H, depth_m, silhouette, measured && pair.found ? detection : nullptr, out)) return;
+  if (!coasting &&
+      !FitTorso(right_m, left_m, up_m, H, depth_m, silhouette, measured && pair.found ? detection : nullptr, out)) {
+    return;
+  }
 
   // Yaw, pitch and roll of the torso in the world.
   const Ellipsoid& torso = out->torso;
@@ -443,7 +459,8 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
   // the side towards the camera: turned near 90 degrees, the fitted axis swings either side
   // of the line of sight, and facing it to the camera would report the opposite turn.
   Eigen::Vector3d forward = torso.Axis(2);
-  if (forward.dot((left_m - right_m).cross(up_m)) < 0.0) forward = -forward;
+  const Eigen::Vector3d front = coasting ? user->torso_forward_m : Eigen::Vector3d((left_m - right_m).cross(up_m));
+  if (forward.dot(front) < 0.0) forward = -forward;
   Eigen::Vector3d up_axis = torso.Axis(1);
   if (up_axis.dot(up_m) < 0.0) up_axis = -up_axis;
   const Eigen::Vector3d forward_w = R_wc * forward, up_w = R_wc * up_axis;
@@ -468,6 +485,14 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
   user->last_yaw_time_s = time_s;
   out->torso_pitch_rad = std::atan2(up_w.dot(fh), up_w.y());
   out->torso_roll_rad = std::atan2(-up_w.dot(lh), up_w.y());
+  user->coast_torso = torso;
+  user->torso_forward_m = forward;
+  if (coasting) {
+    out->ok = true;  // the torso alone: no shoulders, no arms
+    return;
+  }
+  user->has_torso = true;
+  user->torso_time_s = time_s;
   out->shoulder_world_m[0] = T_world_camera * left_m;
   out->shoulder_world_m[1] = T_world_camera * right_m;
 
@@ -635,6 +660,20 @@ bool TorsoTracker::FitTorso(const Eigen::Vector3d& right_m, const Eigen::Vector3
   out->torso_fit = FitEllipsoid(points_, start, options_.torso_fit);
   out->torso = out->torso_fit.ellipsoid;
   return true;
+}
+
+bool TorsoTracker::CoastTorso(const User& user, const cv::Mat& depth_m, const Silhouette& silhouette, UserResult* out) {
+  const Ellipsoid& last = user.coast_torso;
+  const double scale = options_.coast_gate_scale, scale2 = scale * scale;
+  points_.clear();
+  AppendUserPointsNear(last.centre_m, scale * last.semi_axes_m.maxCoeff(), options_.torso_sample_px, depth_m, silhouette,
+                       [&](const Eigen::Vector3d& p) { return last.K(p) <= scale2; }, &points_);
+  out->torso_points = static_cast<int>(points_.size());
+  if (out->torso_points < options_.min_torso_points) return false;
+  torso_points_.assign(points_.begin(), points_.end());
+  out->torso_fit = FitEllipsoid(points_, last, options_.torso_fit);
+  out->torso = out->torso_fit.ellipsoid;
+  return out->torso_fit.Usable();
 }
 
 void TorsoTracker::FitArm(int side, const Eigen::Vector3d& shoulder_m, const Eigen::Vector3d& up_m, double H,

@@ -150,6 +150,15 @@ struct Options {
   /// the user's width turned from the last measured one by at most turn_margin_deg plus
   /// max_turn_rate_dps times the time since. Seconds.
   double reacquire_memory_s = 1.0;
+  /// Coasting (not in the paper): turned side on, the far shoulder is hidden and the outline
+  /// has no pair, but the torso's surface still shows how it is turned. A user whose shoulders
+  /// are lost within coast_s of the last frame they were reported with them, last turned at
+  /// least coast_min_yaw_deg, has the torso ellipsoid fitted alone from the last one, to the
+  /// user's points inside it scaled by coast_gate_scale; the frame gives the torso's yaw but no
+  /// shoulders. 0 s = never. Seconds, degrees, a scale.
+  double coast_s = 2.0;
+  double coast_min_yaw_deg = 60.0;
+  double coast_gate_scale = 1.3;
   /// A track classified as a face stays one through this many frames the skin tracker
   /// classifies otherwise (a face turned to the side shows less of its shape).
   int face_memory_frames = 30;
@@ -225,7 +234,13 @@ class TorsoTracker {
     int missed = 0;              ///< consecutive frames without a pair that reached the filters
     double last_measured_s = 0.0;  ///< when a pair last reached the filters
     Eigen::Vector3d last_lateral_m = Eigen::Vector3d::Zero();  ///< left - right when last measured
-    double shoulder_width_m = 0.0;  ///< running estimate from pairs facing the camera; 0 before
+    double shoulder_width_m = 0.0;
+    /// The last torso reported (coasting frames included), its front, and when a torso was
+    /// last reported with shoulders.
+    bool has_torso = false;
+    Ellipsoid coast_torso;
+    Eigen::Vector3d torso_forward_m = Eigen::Vector3d::UnitZ();
+    double torso_time_s = 0.0;  ///< running estimate from pairs facing the camera; 0 before
     bool has_yaw = false;  ///< a yaw was reported: last_yaw_rad at last_yaw_time_s
     double last_yaw_rad = 0.0, last_yaw_time_s = 0.0;
     int last_seen_frame = -1;
@@ -238,6 +253,9 @@ class TorsoTracker {
   bool FitTorso(const Eigen::Vector3d& right_m, const Eigen::Vector3d& left_m, const Eigen::Vector3d& up_m,
                 double height_m, const cv::Mat& depth_m, const Silhouette& silhouette,
                 const ShoulderDetection* measured_pair, UserResult* out);
+  // Fits the torso alone from the user's last one (see Options::coast_s); false when too few
+  // of the user's points lie inside it.
+  bool CoastTorso(const User& user, const cv::Mat& depth_m, const Silhouette& silhouette, UserResult* out);
   void FitArm(int side, const Eigen::Vector3d& shoulder_m, const Eigen::Vector3d& up_m, double height_m,
               const std::optional<Eigen::Vector3d>& hand_m, const Eigen::Vector3d& face_m, const cv::Mat& depth_m,
               const Silhouette& silhouette,

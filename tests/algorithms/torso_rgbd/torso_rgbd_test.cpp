@@ -399,6 +399,54 @@ TEST(PairFitsTrackTest, RefusesAPairOfAnotherWidthOrTurnedTooFarAboutTheVertical
   EXPECT_TRUE(PairFitsTrack(Eigen::Vector3d(0.38, 0.12, 0.0), reference, up, 0.40, 0.2, 30.0));
 }
 
+// Shoulders lost (here: the user steps 6 cm in a frame, which the filters' gate, narrowed to
+// chi^2 1 for a scene without noise, refuses, and max_missed_frames is 0): a user seen with shoulders a moment ago coasts on the torso alone,
+// its yaw from the torso fitted from the last one, without shoulders; with coasting off the
+// frame has no estimate.
+TEST(TorsoTrackerTest, AUserWhoseShouldersAreLostCoastsOnTheTorsoAlone) {
+  const synthetic::PersonScene scene;
+  synthetic::PersonScene moved = scene;
+  const double step_m = 0.06;
+  moved.head.centre_m.x() += step_m;
+  for (synthetic::Sphere& s : moved.shoulder) s.centre_m.x() += step_m;
+  for (synthetic::PlaneRect& r : moved.rects) {
+    r.x0 += step_m;
+    r.x1 += step_m;
+  }
+  const cv::Mat depth = scene.Depth(), moved_depth = moved.Depth();
+  const cv::Mat bgr = Colour(scene, depth), moved_bgr = Colour(moved, moved_depth);
+  const Eigen::Isometry3d T_world_camera = Camera(bgr, depth).T_world_camera;
+  auto run = [&](double coast_s) {
+    Options options = SceneOptions();
+    options.max_missed_frames = 0;
+    options.filter.gate_chi2 = 1.0;
+    options.coast_s = coast_s;
+    options.coast_min_yaw_deg = 0.0;  // the scene faces the camera
+    TorsoTracker tracker{options};
+    tracker.Reset(std::vector<cv::Mat>(5, Room()));
+    for (int frame = 0; frame < 15; ++frame) {
+      const std::vector<UserResult>& users = tracker.Process(frame / 30.0, bgr, depth, scene.camera, T_world_camera);
+      EXPECT_TRUE(frame < 3 || (users.size() == 1 && users[0].ok && users[0].pair_measured)) << frame;
+    }
+    const std::vector<UserResult> users = tracker.Process(15 / 30.0, moved_bgr, moved_depth, scene.camera, T_world_camera);
+    EXPECT_EQ(users.size(), 1u);
+    return users.empty() ? UserResult{} : users[0];
+  };
+  const UserResult coasted = run(2.0);
+  ASSERT_TRUE(coasted.ok) << coasted.detail;
+  EXPECT_FALSE(coasted.pair_measured);
+  // Facing the camera still. (Where across the flat front the torso's centre sits, the
+  // points of a plane do not say: it is not checked.)
+  EXPECT_LT(std::abs(common::RadToDeg(coasted.torso_yaw_rad)), 5.0);
+  EXPECT_TRUE(coasted.torso_fit.Usable());
+  EXPECT_GE(coasted.torso_points, Options{}.min_torso_points);
+  for (int side = 0; side < 2; ++side) EXPECT_TRUE(coasted.shoulder_world_m[side].array().isNaN().all());
+  const UserResult lost = run(0.0);
+  EXPECT_FALSE(lost.ok);
+  EXPECT_EQ(lost.failure, common::Failure::kNoPersonFound);
+  EXPECT_NE(lost.detail.find("no shoulder pair"), std::string::npos) << lost.detail;
+}
+
 TEST(TorsoRgbdTest, DepthDropoutsNaNsAndInfinitiesDoNotBreakIt) {
   // A Kinect's depth has holes; a converted one may hold NaN or infinity. Every 7th pixel is
   // one of them (0, NaN, +inf in turn): the user is still found, the shoulders still in place
