@@ -106,8 +106,9 @@ bool Options::IsValid(std::string* error) const {
     return Fail(error, "max_turn_rate_dps must be > 0 and turn_margin_deg >= 0");
   }
   if (!(reacquire_memory_s >= 0.0)) return Fail(error, "reacquire_memory_s must be >= 0");
-  if (!(coast_s >= 0.0) || !(coast_min_yaw_deg >= 0.0) || !(coast_gate_scale >= 1.0)) {
-    return Fail(error, "need coast_s >= 0, coast_min_yaw_deg >= 0 and coast_gate_scale >= 1");
+  if (!(coast_s >= 0.0) || !(coast_min_yaw_deg >= 0.0) || !(coast_max_yaw_deg > coast_min_yaw_deg) ||
+      !(coast_gate_scale >= 1.0)) {
+    return Fail(error, "need coast_s >= 0, 0 <= coast_min_yaw_deg < coast_max_yaw_deg and coast_gate_scale >= 1");
   }
   if (!(pair_width_tolerance > 0.0) || !(max_pair_turn_deg > 0.0)) {
     return Fail(error, "pair_width_tolerance and max_pair_turn_deg must be > 0");
@@ -157,6 +158,7 @@ std::vector<common::OptionField> Options::Fields() {
        &reacquire_memory_s},
       {"coast_s", "s", "a user without shoulders coasts on the torso alone this long after the last shoulders", &coast_s},
       {"coast_min_yaw_deg", "deg", "only a user last turned at least this far coasts", &coast_min_yaw_deg},
+      {"coast_max_yaw_deg", "deg", "a coasting torso turned further from the camera is refused", &coast_max_yaw_deg},
       {"coast_gate_scale", "", "coasting torso points lie inside the last torso scaled by this", &coast_gate_scale},
       {"face_memory_frames", "frames", "a face track stays a face through this many frames classified otherwise",
        &face_memory_frames},
@@ -479,6 +481,12 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
                                               std::to_string(dt_s) + " s");
       return;
     }
+  }
+  if (coasting && std::abs(common::RadToDeg(out->torso_yaw_rad)) > options_.coast_max_yaw_deg) {
+    fail(common::Failure::kImplausible, "coasting torso turned " +
+                                            std::to_string(static_cast<int>(common::RadToDeg(out->torso_yaw_rad))) +
+                                            " deg from the camera, beyond coast_max_yaw_deg");
+    return;
   }
   user->has_yaw = true;
   user->last_yaw_rad = out->torso_yaw_rad;

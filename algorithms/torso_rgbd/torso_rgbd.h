@@ -158,6 +158,10 @@ struct Options {
   /// shoulders. 0 s = never. Seconds, degrees, a scale.
   double coast_s = 2.0;
   double coast_min_yaw_deg = 60.0;
+  /// A coasting torso turned further than this from the camera is refused ("implausible"):
+  /// the user's face is in view, so the user faces the camera to within about 90 degrees and
+  /// a fit that has swung past that has drifted.
+  double coast_max_yaw_deg = 100.0;
   double coast_gate_scale = 1.3;
   /// A track classified as a face stays one through this many frames the skin tracker
   /// classifies otherwise (a face turned to the side shows less of its shape).
@@ -234,13 +238,13 @@ class TorsoTracker {
     int missed = 0;              ///< consecutive frames without a pair that reached the filters
     double last_measured_s = 0.0;  ///< when a pair last reached the filters
     Eigen::Vector3d last_lateral_m = Eigen::Vector3d::Zero();  ///< left - right when last measured
-    double shoulder_width_m = 0.0;
+    double shoulder_width_m = 0.0;  ///< running estimate from pairs facing the camera; 0 before
     /// The last torso reported (coasting frames included), its front, and when a torso was
     /// last reported with shoulders.
     bool has_torso = false;
     Ellipsoid coast_torso;
     Eigen::Vector3d torso_forward_m = Eigen::Vector3d::UnitZ();
-    double torso_time_s = 0.0;  ///< running estimate from pairs facing the camera; 0 before
+    double torso_time_s = 0.0;
     bool has_yaw = false;  ///< a yaw was reported: last_yaw_rad at last_yaw_time_s
     double last_yaw_rad = 0.0, last_yaw_time_s = 0.0;
     int last_seen_frame = -1;
