@@ -106,6 +106,9 @@ bool Options::IsValid(std::string* error) const {
     return Fail(error, "max_turn_rate_dps must be > 0 and turn_margin_deg >= 0");
   }
   if (!(reacquire_memory_s >= 0.0)) return Fail(error, "reacquire_memory_s must be >= 0");
+  if (confirm_frames < 0 || !(confirm_turn_deg >= 0.0) || !(confirm_memory_s >= 0.0)) {
+    return Fail(error, "need confirm_frames >= 0, confirm_turn_deg >= 0 and confirm_memory_s >= 0");
+  }
   if (!(coast_s >= 0.0) || !(coast_min_yaw_deg >= 0.0) || !(coast_max_yaw_deg > coast_min_yaw_deg) ||
       !(coast_gate_scale >= 1.0)) {
     return Fail(error, "need coast_s >= 0, 0 <= coast_min_yaw_deg < coast_max_yaw_deg and coast_gate_scale >= 1");
@@ -160,6 +163,9 @@ std::vector<common::OptionField> Options::Fields() {
       {"coast_min_yaw_deg", "deg", "only a user last turned at least this far coasts", &coast_min_yaw_deg},
       {"coast_max_yaw_deg", "deg", "a coasting torso turned further from the camera is refused", &coast_max_yaw_deg},
       {"coast_gate_scale", "", "coasting torso points lie inside the last torso scaled by this", &coast_gate_scale},
+      {"confirm_frames", "frames", "a user found again far off the last yaw is confirmed over this many frames", &confirm_frames},
+      {"confirm_turn_deg", "deg", "found again further than this from the last yaw needs confirming", &confirm_turn_deg},
+      {"confirm_memory_s", "s", "the last yaw counts this long for confirming", &confirm_memory_s},
       {"face_memory_frames", "frames", "a face track stays a face through this many frames classified otherwise",
        &face_memory_frames},
       {"face_memory_max_frames", "frames", "plus the frames it was classified a face, up to this many",
@@ -404,6 +410,10 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
       user->shoulder[0].Start(time_s, left);
       user->shoulder[1].Start(time_s, right);
       measured = true;
+      // Found again after a yaw was reported lately: confirmed before it is believed far off it.
+      user->confirm_frames_left = user->has_yaw && time_s - user->last_yaw_time_s <= options_.confirm_memory_s
+                                      ? options_.confirm_frames
+                                      : 0;
     } else {
       const bool l = user->shoulder[0].Update(time_s, left);
       const bool r = user->shoulder[1].Update(time_s, right);
@@ -419,6 +429,12 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
   } else if (tracking) {
     user->shoulder[0].Predict(time_s);
     user->shoulder[1].Predict(time_s);
+  }
+  if (user->confirm_frames_left > 0 && !measured) {
+    // A pair being confirmed that the next frame does not follow was not the user's: the
+    // filters start again from the next pair.
+    user->confirm_frames_left = 0;
+    user->missed = options_.max_missed_frames;
   }
   user->missed = measured ? 0 : user->missed + 1;
   if (measured) {
@@ -473,6 +489,17 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
   out->torso_yaw_rad = common::WrapAngle(heading - std::atan2(to_camera_w.x(), to_camera_w.z()));
   const Eigen::Vector3d fh(std::sin(heading), 0.0, std::cos(heading));
   const Eigen::Vector3d lh = Eigen::Vector3d::UnitY().cross(fh);  // the user's left, horizontal
+  if (user->confirm_frames_left > 0 && !coasting) {
+    const double off_deg = std::abs(common::RadToDeg(common::WrapAngle(out->torso_yaw_rad - user->last_yaw_rad)));
+    if (off_deg <= options_.confirm_turn_deg) {
+      user->confirm_frames_left = 0;
+    } else {
+      --user->confirm_frames_left;
+      fail(common::Failure::kImplausible, "shoulders found again " + std::to_string(static_cast<int>(off_deg)) +
+                                              " deg from the last yaw: confirming over the next frames");
+      return;
+    }
+  }
   if (user->has_yaw) {
     const double turned_deg = std::abs(common::RadToDeg(common::WrapAngle(out->torso_yaw_rad - user->last_yaw_rad)));
     const double dt_s = time_s - user->last_yaw_time_s;

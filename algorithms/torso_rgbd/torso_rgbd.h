@@ -150,6 +150,14 @@ struct Options {
   /// the user's width turned from the last measured one by at most turn_margin_deg plus
   /// max_turn_rate_dps times the time since. Seconds.
   double reacquire_memory_s = 1.0;
+  /// A user whose shoulders are found again within confirm_memory_s of the last yaw reported,
+  /// and whose new yaw is more than confirm_turn_deg off it, is confirmed first: the next
+  /// confirm_frames frames must measure the new pair's track (else the filters start again),
+  /// and are not reported unless their yaw comes back within confirm_turn_deg. Side on, the
+  /// back's curve can pass for the far shoulder, and the pair found turning back is wrong.
+  int confirm_frames = 3;
+  double confirm_turn_deg = 45.0;
+  double confirm_memory_s = 3.0;
   /// Coasting (not in the paper): turned side on, the far shoulder is hidden and the outline
   /// has no pair, but the torso's surface still shows how it is turned. A user whose shoulders
   /// are lost within coast_s of the last frame they were reported with them, last turned at
@@ -235,6 +243,7 @@ class TorsoTracker {
     double height_m = 0.0;
     bool height_fixed = false;
     ShoulderFilter shoulder[2];  ///< the user's 0 left, 1 right
+    int confirm_frames_left = 0;  ///< frames of confirmation still to come (Options::confirm_frames)
     int missed = 0;              ///< consecutive frames without a pair that reached the filters
     double last_measured_s = 0.0;  ///< when a pair last reached the filters
     Eigen::Vector3d last_lateral_m = Eigen::Vector3d::Zero();  ///< left - right when last measured

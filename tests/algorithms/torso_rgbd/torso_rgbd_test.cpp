@@ -447,6 +447,56 @@ TEST(TorsoTrackerTest, AUserWhoseShouldersAreLostCoastsOnTheTorsoAlone) {
   EXPECT_NE(lost.detail.find("no shoulder pair"), std::string::npos) << lost.detail;
 }
 
+// Found again after a loss, a user whose yaw is off the last one reported is confirmed first:
+// confirm_frames frames of the new track are refused ("confirming") before one is reported.
+// confirm_turn_deg 0 makes any change of yaw one to confirm; the loss is the coasting test's
+// 6 cm step with coasting off.
+TEST(TorsoTrackerTest, AUserFoundAgainOffTheLastYawIsConfirmedOverTheNextFrames) {
+  const synthetic::PersonScene scene;
+  synthetic::PersonScene moved = scene;
+  const double step_m = 0.06;
+  moved.head.centre_m.x() += step_m;
+  for (synthetic::Sphere& s : moved.shoulder) s.centre_m.x() += step_m;
+  for (synthetic::PlaneRect& r : moved.rects) {
+    r.x0 += step_m;
+    r.x1 += step_m;
+  }
+  const cv::Mat depth = scene.Depth(), moved_depth = moved.Depth();
+  const cv::Mat bgr = Colour(scene, depth), moved_bgr = Colour(moved, moved_depth);
+  const Eigen::Isometry3d T_world_camera = Camera(bgr, depth).T_world_camera;
+  auto run = [&](int confirm_frames) {
+    Options options = SceneOptions();
+    options.max_missed_frames = 0;
+    options.filter.gate_chi2 = 1.0;
+    options.coast_s = 0.0;
+    options.confirm_frames = confirm_frames;
+    options.confirm_turn_deg = 0.0;
+    TorsoTracker tracker{options};
+    tracker.Reset(std::vector<cv::Mat>(5, Room()));
+    std::vector<UserResult> out;
+    for (int frame = 0; frame < 22; ++frame) {
+      const bool before = frame < 15;
+      const std::vector<UserResult>& users = tracker.Process(frame / 30.0, before ? bgr : moved_bgr,
+                                                             before ? depth : moved_depth, scene.camera, T_world_camera);
+      out.push_back(users.size() == 1 ? users[0] : UserResult{});
+    }
+    return out;
+  };
+  const std::vector<UserResult> confirmed = run(3);
+  EXPECT_TRUE(confirmed[14].ok);
+  EXPECT_FALSE(confirmed[15].ok);  // the step: the filters refuse it, and with no coasting the user is lost
+  for (int frame = 16; frame < 19; ++frame) {
+    EXPECT_FALSE(confirmed[frame].ok) << frame;
+    EXPECT_TRUE(confirmed[frame].pair_measured) << frame;
+    EXPECT_EQ(confirmed[frame].failure, common::Failure::kImplausible) << frame;
+    EXPECT_NE(confirmed[frame].detail.find("confirming"), std::string::npos) << confirmed[frame].detail;
+  }
+  for (int frame = 19; frame < 22; ++frame) EXPECT_TRUE(confirmed[frame].ok) << frame << ": " << confirmed[frame].detail;
+  // Without confirming, the user is reported from the frame the pair is found again.
+  const std::vector<UserResult> unconfirmed = run(0);
+  for (int frame = 16; frame < 22; ++frame) EXPECT_TRUE(unconfirmed[frame].ok) << frame << ": " << unconfirmed[frame].detail;
+}
+
 TEST(TorsoRgbdTest, DepthDropoutsNaNsAndInfinitiesDoNotBreakIt) {
   // A Kinect's depth has holes; a converted one may hold NaN or infinity. Every 7th pixel is
   // one of them (0, NaN, +inf in turn): the user is still found, the shoulders still in place
