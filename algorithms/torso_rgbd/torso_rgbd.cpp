@@ -430,12 +430,6 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
     user->shoulder[0].Predict(time_s);
     user->shoulder[1].Predict(time_s);
   }
-  if (user->confirm_frames_left > 0 && !measured) {
-    // A pair being confirmed that the next frame does not follow was not the user's: the
-    // filters start again from the next pair.
-    user->confirm_frames_left = 0;
-    user->missed = options_.max_missed_frames;
-  }
   user->missed = measured ? 0 : user->missed + 1;
   if (measured) {
     user->last_measured_s = time_s;

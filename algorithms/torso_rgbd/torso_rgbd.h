@@ -152,9 +152,11 @@ struct Options {
   double reacquire_memory_s = 1.0;
   /// A user whose shoulders are found again within confirm_memory_s of the last yaw reported,
   /// and whose new yaw is more than confirm_turn_deg off it, is confirmed first: the next
-  /// confirm_frames frames must measure the new pair's track (else the filters start again),
-  /// and are not reported unless their yaw comes back within confirm_turn_deg. Side on, the
-  /// back's curve can pass for the far shoulder, and the pair found turning back is wrong.
+  /// confirm_frames frames are not reported ("implausible") unless their yaw comes back within
+  /// confirm_turn_deg of the last one. Side on, the back's curve can pass for the far
+  /// shoulder, and the pair found turning back is wrong. (Restarting the filters when such a
+  /// track is not measured was measured and dropped: with two users it took the other's
+  /// shoulders, 2 -> 8 identity switches on the CI cut.)
   int confirm_frames = 3;
   double confirm_turn_deg = 45.0;
   double confirm_memory_s = 3.0;
