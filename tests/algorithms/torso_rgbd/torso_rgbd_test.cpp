@@ -399,23 +399,34 @@ TEST(PairFitsTrackTest, RefusesAPairOfAnotherWidthOrTurnedTooFarAboutTheVertical
   EXPECT_TRUE(PairFitsTrack(Eigen::Vector3d(0.38, 0.12, 0.0), reference, up, 0.40, 0.2, 30.0));
 }
 
-// Shoulders lost (here: the user steps 6 cm in a frame, which the filters' gate, narrowed to
-// chi^2 1 for a scene without noise, refuses, and max_missed_frames is 0): a user seen with shoulders a moment ago coasts on the torso alone,
-// its yaw from the torso fitted from the last one, without shoulders; with coasting off the
-// frame has no estimate.
-TEST(TorsoTrackerTest, AUserWhoseShouldersAreLostCoastsOnTheTorsoAlone) {
-  const synthetic::PersonScene scene;
-  synthetic::PersonScene moved = scene;
-  const double step_m = 0.06;
-  moved.head.centre_m.x() += step_m;
-  for (synthetic::Sphere& s : moved.shoulder) s.centre_m.x() += step_m;
-  for (synthetic::PlaneRect& r : moved.rects) {
-    r.x0 += step_m;
-    r.x1 += step_m;
+// The scene, and the same user stepped 6 cm to the side: colour and depth of both.
+struct SteppedScene {
+  static constexpr double kStepM = 0.06;
+  synthetic::PersonScene scene, moved = Stepped(scene);
+  cv::Mat depth = scene.Depth(), moved_depth = moved.Depth();
+  cv::Mat bgr = Colour(scene, depth), moved_bgr = Colour(moved, moved_depth);
+  Eigen::Isometry3d T_world_camera = Camera(bgr, depth).T_world_camera;
+
+  static synthetic::PersonScene Stepped(synthetic::PersonScene s) {
+    s.head.centre_m.x() += kStepM;
+    for (synthetic::Sphere& sphere : s.shoulder) sphere.centre_m.x() += kStepM;
+    for (synthetic::PlaneRect& r : s.rects) {
+      r.x0 += kStepM;
+      r.x1 += kStepM;
+    }
+    return s;
   }
-  const cv::Mat depth = scene.Depth(), moved_depth = moved.Depth();
-  const cv::Mat bgr = Colour(scene, depth), moved_bgr = Colour(moved, moved_depth);
-  const Eigen::Isometry3d T_world_camera = Camera(bgr, depth).T_world_camera;
+};
+
+// Shoulders lost (here: the user steps 6 cm in a frame, which the filters' gate, narrowed to
+// chi^2 1 for a scene without noise, refuses, and max_missed_frames is 0): a user seen with
+// shoulders a moment ago coasts on the torso alone, its yaw from the torso fitted from the last
+// one, without shoulders; with coasting off the frame has no estimate.
+TEST(TorsoTrackerTest, AUserWhoseShouldersAreLostCoastsOnTheTorsoAlone) {
+  const SteppedScene stepped;
+  const synthetic::PersonScene& scene = stepped.scene;
+  const cv::Mat &depth = stepped.depth, &moved_depth = stepped.moved_depth, &bgr = stepped.bgr, &moved_bgr = stepped.moved_bgr;
+  const Eigen::Isometry3d& T_world_camera = stepped.T_world_camera;
   auto run = [&](double coast_s) {
     Options options = SceneOptions();
     options.max_missed_frames = 0;
@@ -452,18 +463,10 @@ TEST(TorsoTrackerTest, AUserWhoseShouldersAreLostCoastsOnTheTorsoAlone) {
 // confirm_turn_deg 0 makes any change of yaw one to confirm; the loss is the coasting test's
 // 6 cm step with coasting off.
 TEST(TorsoTrackerTest, AUserFoundAgainOffTheLastYawIsConfirmedOverTheNextFrames) {
-  const synthetic::PersonScene scene;
-  synthetic::PersonScene moved = scene;
-  const double step_m = 0.06;
-  moved.head.centre_m.x() += step_m;
-  for (synthetic::Sphere& s : moved.shoulder) s.centre_m.x() += step_m;
-  for (synthetic::PlaneRect& r : moved.rects) {
-    r.x0 += step_m;
-    r.x1 += step_m;
-  }
-  const cv::Mat depth = scene.Depth(), moved_depth = moved.Depth();
-  const cv::Mat bgr = Colour(scene, depth), moved_bgr = Colour(moved, moved_depth);
-  const Eigen::Isometry3d T_world_camera = Camera(bgr, depth).T_world_camera;
+  const SteppedScene stepped;
+  const synthetic::PersonScene& scene = stepped.scene;
+  const cv::Mat &depth = stepped.depth, &moved_depth = stepped.moved_depth, &bgr = stepped.bgr, &moved_bgr = stepped.moved_bgr;
+  const Eigen::Isometry3d& T_world_camera = stepped.T_world_camera;
   auto run = [&](int confirm_frames) {
     Options options = SceneOptions();
     options.max_missed_frames = 0;
