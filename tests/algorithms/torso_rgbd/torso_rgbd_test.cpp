@@ -407,6 +407,15 @@ struct SteppedScene {
   cv::Mat bgr = Colour(scene, depth), moved_bgr = Colour(moved, moved_depth);
   Eigen::Isometry3d T_world_camera = Camera(bgr, depth).T_world_camera;
 
+  // The scene's options with the loss the step makes: the filters' gate narrowed to chi^2 1
+  // (the scene has no noise) refuses it, and max_missed_frames 0 loses the user at once.
+  static Options LosingOptions() {
+    Options options = SceneOptions();
+    options.max_missed_frames = 0;
+    options.filter.gate_chi2 = 1.0;
+    return options;
+  }
+
   static synthetic::PersonScene Stepped(synthetic::PersonScene s) {
     s.head.centre_m.x() += kStepM;
     for (synthetic::Sphere& sphere : s.shoulder) sphere.centre_m.x() += kStepM;
@@ -428,9 +437,7 @@ TEST(TorsoTrackerTest, AUserWhoseShouldersAreLostCoastsOnTheTorsoAlone) {
   const cv::Mat &depth = stepped.depth, &moved_depth = stepped.moved_depth, &bgr = stepped.bgr, &moved_bgr = stepped.moved_bgr;
   const Eigen::Isometry3d& T_world_camera = stepped.T_world_camera;
   auto run = [&](double coast_s) {
-    Options options = SceneOptions();
-    options.max_missed_frames = 0;
-    options.filter.gate_chi2 = 1.0;
+    Options options = SteppedScene::LosingOptions();
     options.coast_s = coast_s;
     options.coast_min_yaw_deg = 0.0;  // the scene faces the camera
     TorsoTracker tracker{options};
@@ -468,9 +475,7 @@ TEST(TorsoTrackerTest, AUserFoundAgainOffTheLastYawIsConfirmedOverTheNextFrames)
   const cv::Mat &depth = stepped.depth, &moved_depth = stepped.moved_depth, &bgr = stepped.bgr, &moved_bgr = stepped.moved_bgr;
   const Eigen::Isometry3d& T_world_camera = stepped.T_world_camera;
   auto run = [&](int confirm_frames) {
-    Options options = SceneOptions();
-    options.max_missed_frames = 0;
-    options.filter.gate_chi2 = 1.0;
+    Options options = SteppedScene::LosingOptions();
     options.coast_s = 0.0;
     options.confirm_frames = confirm_frames;
     options.confirm_turn_deg = 0.0;
