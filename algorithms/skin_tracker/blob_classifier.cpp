@@ -28,6 +28,10 @@ constexpr double kRestingHandTiltSigmaDeg = 25.0;
 // belief is 1/3): a raised hand known to be a hand never does, even over a face whose belief
 // has gone wrong, so such a face can recover.
 constexpr double kMinAboveFaceBelief = 0.2;
+// How much farther below its face a hand reaches than to the side: an arm hangs about 3.5
+// face heights down, and reaches about 2 face widths out from the face's centre when it
+// gestures.
+constexpr double kHandDropToReach = 1.6;
 
 double Gaussian(double x, double mean, double sigma) {
   const double z = (x - mean) / sigma;
@@ -51,7 +55,40 @@ struct Features {
   bool top = true;
   bool has_face = false;
   double face_offset = 0.0;  ///< (x - face x) / face diameter
+  int under = -1;            ///< under the silhouette: 1 yes, 0 no, -1 not known
 };
+
+// The median, over the middle half of the track's columns, of the foreground run straight
+// above the track's top pixel in that column, in pixels; -1 without pixels. A run that reaches
+// the image's top counts as long as it is (the head may be cut there).
+double ForegroundAbove(const BlobTrack& t, const cv::Mat& foreground) {
+  if (t.pixels.empty()) return -1.0;
+  int x_min = t.pixels.front().x, x_max = x_min;
+  for (const cv::Point& p : t.pixels) {
+    x_min = std::min(x_min, p.x);
+    x_max = std::max(x_max, p.x);
+  }
+  const int width = x_max - x_min + 1;
+  const int from = x_min + width / 4, to = x_max - width / 4;  // inclusive
+  std::vector<int> top(static_cast<std::size_t>(to - from + 1), foreground.rows);
+  for (const cv::Point& p : t.pixels) {
+    if (p.x < from || p.x > to) continue;
+    int& y = top[static_cast<std::size_t>(p.x - from)];
+    y = std::min(y, p.y);
+  }
+  std::vector<int> runs;
+  runs.reserve(top.size());
+  for (int x = from; x <= to; ++x) {
+    const int y0 = top[static_cast<std::size_t>(x - from)];
+    if (y0 >= foreground.rows) continue;
+    int y = y0 - 1;
+    while (y >= 0 && foreground.at<std::uint8_t>(y, x) != 0) --y;
+    runs.push_back(y0 - 1 - y);
+  }
+  if (runs.empty()) return -1.0;
+  std::nth_element(runs.begin(), runs.begin() + static_cast<std::ptrdiff_t>(runs.size() / 2), runs.end());
+  return runs[runs.size() / 2];
+}
 
 int ArgMax(const Belief& b) {
   return static_cast<int>(std::max_element(b.begin(), b.end()) - b.begin());
@@ -73,6 +110,10 @@ bool BlobClassifierOptions::IsValid(std::string* error) const {
   if (!(face_mean_speed > 0.0) || !(hand_mean_speed > 0.0)) return fail("mean speeds must be > 0");
   for (double p : {face_top_probability, hand_top_probability}) {
     if (!(p > 0.0 && p < 1.0)) return fail("top probabilities must be in (0, 1)");
+  }
+  if (!(under_silhouette_diameters > 0.0)) return fail("under_silhouette_diameters must be > 0");
+  for (double p : {face_under_probability, hand_under_probability}) {
+    if (!(p > 0.0 && p < 1.0)) return fail("under probabilities must be in (0, 1)");
   }
   if (!(above_gap_diameters >= 0.0)) return fail("above_gap_diameters must be >= 0");
   if (!(reach_diameters > 0.0) || !(side_scale_diameters > 0.0) || !(hand_face_max_diameters > 0.0)) {
@@ -101,8 +142,14 @@ int BlobClassifier::FaceOf(const std::vector<BlobTrack>& tracks, std::size_t han
   double best_distance = 0.0;
   for (std::size_t j = 0; j < tracks.size(); ++j) {
     if (j == hand_index || !tracks[j].Seen() || ClassOf(tracks[j].id) != BlobClass::kFace) continue;
-    const double d = (tracks[j].mean_px - hand.mean_px).norm();
-    if (d > options_.hand_face_max_diameters * Diameter(tracks[j])) continue;
+    const Eigen::Vector2d offset = hand.mean_px - tracks[j].mean_px;
+    const double face_diameter = Diameter(tracks[j]);
+    if (offset.norm() > options_.hand_face_max_diameters * face_diameter) continue;
+    // In the face's own diameters, and with a hand's drop below its face counting less than
+    // its reach to the side (a hanging arm puts the hand about three face heights down, where
+    // the neighbour's face may be nearer in pixels): a near person's large face owns the
+    // hands below it, not a far neighbour's small one beside them.
+    const double d = std::hypot(offset.x(), offset.y() / kHandDropToReach) / face_diameter;
     if (best < 0 || d < best_distance) {
       best = static_cast<int>(j);
       best_distance = d;
@@ -111,7 +158,7 @@ int BlobClassifier::FaceOf(const std::vector<BlobTrack>& tracks, std::size_t han
   return best;
 }
 
-void BlobClassifier::Update(const std::vector<BlobTrack>& tracks) {
+void BlobClassifier::Update(const std::vector<BlobTrack>& tracks, const cv::Mat& foreground) {
   // Forget ended tracks.
   for (auto it = beliefs_.begin(); it != beliefs_.end();) {
     const bool live = std::any_of(tracks.begin(), tracks.end(), [&](const BlobTrack& t) { return t.id == it->first; });
@@ -150,6 +197,10 @@ void BlobClassifier::Update(const std::vector<BlobTrack>& tracks) {
     }
     const Eigen::Vector2d own = t.Velocity();
     f.speed = (body_blobs > 0 ? own - body_velocity / body_blobs : own).norm() / diameter;
+    if (!foreground.empty()) {
+      const double above_px = ForegroundAbove(t, foreground);
+      if (above_px >= 0.0) f.under = above_px > options_.under_silhouette_diameters * diameter ? 1 : 0;
+    }
     const int face = FaceOf(tracks, i);
     if (face >= 0) {
       f.has_face = true;
@@ -161,7 +212,7 @@ void BlobClassifier::Update(const std::vector<BlobTrack>& tracks) {
     const BlobTrack& t = tracks[i];
     if (!t.Seen()) continue;
     const Features& f = features[i];
-    const double face = Gaussian(f.elongation, options_.face_elongation, options_.face_elongation_sigma) *
+    double face = Gaussian(f.elongation, options_.face_elongation, options_.face_elongation_sigma) *
                         2.0 * Gaussian(f.tilt_deg, 0.0, options_.face_tilt_sigma_deg) *
                         SpeedDensity(f.speed, options_.face_mean_speed) *
                         (f.top ? options_.face_top_probability : 1.0 - options_.face_top_probability);
@@ -172,8 +223,12 @@ void BlobClassifier::Update(const std::vector<BlobTrack>& tracks) {
                              (1.0 - kHandRestingShare) * kHandTiltDensity;
     const double hand_speed = kHandRestingShare * SpeedDensity(f.speed, options_.face_mean_speed) +
                               (1.0 - kHandRestingShare) * SpeedDensity(f.speed, options_.hand_mean_speed);
-    const double hand = hand_shape * hand_tilt * hand_speed *
-                        (f.top ? options_.hand_top_probability : 1.0 - options_.hand_top_probability);
+    double hand = hand_shape * hand_tilt * hand_speed *
+                  (f.top ? options_.hand_top_probability : 1.0 - options_.hand_top_probability);
+    if (f.under >= 0) {
+      face *= f.under ? options_.face_under_probability : 1.0 - options_.face_under_probability;
+      hand *= f.under ? options_.hand_under_probability : 1.0 - options_.hand_under_probability;
+    }
     // The person's left hand is on the image's right of their face when they face the camera.
     const double left_share =
         f.has_face ? 1.0 / (1.0 + std::exp(-f.face_offset / options_.side_scale_diameters)) : 0.5;
@@ -213,6 +268,9 @@ std::vector<common::OptionField> BlobClassifierOptions::Fields() {
       {"above_gap_diameters", "diameters", "how much higher \"above\" is", &above_gap_diameters},
       {"side_scale_diameters", "face diameters", "scale of the left / right logistic", &side_scale_diameters},
       {"hand_face_max_diameters", "face diameters", "farthest a hand may be from its face", &hand_face_max_diameters},
+      {"under_silhouette_diameters", "diameters", "foreground run above a blob that puts it under the silhouette", &under_silhouette_diameters},
+      {"face_under_probability", "probability", "a face is under the silhouette", &face_under_probability},
+      {"hand_under_probability", "probability", "a hand is under the silhouette", &hand_under_probability},
   };
 }
 

@@ -22,6 +22,7 @@
 
 #include "algorithms/common/estimate.h"
 #include "algorithms/skin_tracker/blob_tracker.h"
+#include <opencv2/core.hpp>
 
 #include "algorithms/common/option_fields.h"
 
@@ -63,6 +64,17 @@ struct BlobClassifierOptions {
   double side_scale_diameters = 0.5;
   /// How far a hand may be from its face, in face diameters (an arm is about 3.5 face heights).
   double hand_face_max_diameters = 6.0;
+  /// Location against the foreground silhouette (when Update is given the foreground mask): a
+  /// face is the top of its person's silhouette, with only hair above it, while a hand before
+  /// the body or hanging beside it has the torso, the arm or the head above it. A blob is
+  /// "under the silhouette" when, over the middle half of its columns, the median run of
+  /// foreground straight above its top is longer than this many of its diameters (hair is
+  /// about half a face high).
+  double under_silhouette_diameters = 0.8;
+  /// Probability of being under the silhouette: a face only behind someone taller or under a
+  /// hand or a bottle held above it; a hand unless it is raised above the head.
+  double face_under_probability = 0.1;
+  double hand_under_probability = 0.8;
   bool IsValid(std::string* error) const;
   std::vector<common::OptionField> Fields();
 };
@@ -72,13 +84,16 @@ class BlobClassifier {
  public:
   explicit BlobClassifier(const BlobClassifierOptions& options = {});
   void Reset();
-  /// One frame: updates the belief of every seen track and forgets ended tracks.
-  void Update(const std::vector<BlobTrack>& tracks);
+  /// One frame: updates the belief of every seen track and forgets ended tracks. foreground:
+  /// the frame's foreground mask (CV_8U, nonzero = foreground; the tracks' pixel frame), for
+  /// the silhouette feature; empty leaves that feature out.
+  void Update(const std::vector<BlobTrack>& tracks, const cv::Mat& foreground = cv::Mat());
   /// The belief of a track (uniform for an unknown id).
   Belief BeliefOf(int track_id) const;
   common::BlobClass ClassOf(int track_id) const;
-  /// The index (into tracks) of the face track a hand track belongs to, or -1: the nearest
-  /// track classified as a face within hand_face_max_diameters, as of the last Update.
+  /// The index (into tracks) of the face track a hand track belongs to, or -1: of the tracks
+  /// classified as faces within hand_face_max_diameters (as of the last Update), the nearest
+  /// in that face's diameters, a drop below it counting 1 / 1.6 of a reach to the side.
   int FaceOf(const std::vector<BlobTrack>& tracks, std::size_t hand_index) const;
 
  private:

@@ -1,6 +1,7 @@
 #include "algorithms/skin_tracker/blob_tracker.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -18,6 +19,10 @@ bool BlobDetectionOptions::IsValid(std::string* error) const {
   }
   if (min_blob_area_px < 1) {
     if (error) *error = "min_blob_area_px must be >= 1";
+    return false;
+  }
+  if (open_radius_px < 0 || open_radius_px > 10) {
+    if (error) *error = "open_radius_px must be in [0, 10]";
     return false;
   }
   if (close_radius_px < 0 || close_radius_px > 10) {
@@ -58,10 +63,15 @@ void DetectBlobs(const cv::Mat& probability, const BlobDetectionOptions& options
   const auto hi = static_cast<int>(std::ceil(options.high_threshold * 255.0 - 1e-9));
   cv::Mat low;
   cv::compare(probability, std::max(lo, 1) - 0.5, low, cv::CMP_GT);
+
   if (options.close_radius_px > 0) {
     // Closing joins a blob that noise or a shadowed fold broke into pieces.
     const int k = 2 * options.close_radius_px + 1;
     cv::morphologyEx(low, low, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k)));
+  }
+  if (options.open_radius_px > 0) {
+    const int k = 2 * options.open_radius_px + 1;
+    cv::morphologyEx(low, low, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k)));
   }
   cv::Mat stats, centroids;
   const int n = cv::connectedComponentsWithStats(low, out->labels, stats, centroids, 8, CV_32S);
@@ -474,6 +484,7 @@ std::vector<common::OptionField> BlobDetectionOptions::Fields() {
       {"low_threshold", "probability", "hysteresis: the pixels a blob grows over", &low_threshold},
       {"min_blob_area_px", "px", "smallest blob", &min_blob_area_px},
       {"close_radius_px", "px", "radius of the closing that joins broken blobs (0: none)", &close_radius_px},
+      {"open_radius_px", "px", "radius of the opening that removes thin lines before the closing (0: none)", &open_radius_px},
   };
 }
 

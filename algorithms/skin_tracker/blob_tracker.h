@@ -3,8 +3,8 @@
 //
 // Detection: a skin-probability image (CV_8U, 255 = certain) is thresholded with hysteresis:
 // connected components (8-connected) of the pixels above low_threshold (closed by a disc of
-// close_radius_px) that hold at least one
-// pixel above high_threshold, and at least min_blob_area_px pixels, are the frame's blobs.
+// close_radius_px, then opened by one of open_radius_px) that hold at least one pixel above
+// high_threshold, and at least min_blob_area_px pixels, are the frame's blobs.
 //
 // Tracking: each track keeps the position and speed of its blob's centre in a discrete-time
 // constant-velocity Kalman filter and, for its shape, a set of pixel hypotheses (offsets from
@@ -48,6 +48,10 @@ struct BlobDetectionOptions {
   /// Radius of a morphological closing of the low-threshold mask before the components: joins
   /// the pieces of a blob that noise or a shadowed fold broke apart. 0 = none.
   int close_radius_px = 2;
+  /// Radius of a morphological opening of the low-threshold mask, before the closing: removes
+  /// lines and specks this thin (the blended edges of a patterned shirt's colours, which pass
+  /// for skin and, closed, would join into a mesh). 0 = none.
+  int open_radius_px = 1;
   bool IsValid(std::string* error) const;
   std::vector<common::OptionField> Fields();
 };

@@ -31,6 +31,10 @@ bool Options::IsValid(std::string* error) const {
     if (error) *error = "confident_face_belief must be in (0, 1]";
     return false;
   }
+  if (!(skin_first_probability > 0.0 && skin_first_probability <= 1.0)) {
+    if (error) *error = "skin_first_probability must be in (0, 1]";
+    return false;
+  }
   if (min_frames_reported < 1) {
     if (error) *error = "min_frames_reported must be >= 1";
     return false;
@@ -48,6 +52,7 @@ std::vector<common::OptionField> Options::Fields() {
       {"min_frames_reported", "frames", "frames a track is seen before it is reported", &min_frames_reported},
       {"forearm_elongation", "axis ratio", "hand blobs longer than this report their far end", &forearm_elongation},
       {"track_objects", "", "track the bar's colour-class objects (bottles) beside the skin", &track_objects},
+      {"skin_first_probability", "probability", "P(skin) at which a pixel stays skin before the object classes compete", &skin_first_probability},
   };
   common::AppendOptionFields("background.", background.Fields(), &fields);
   common::AppendOptionFields("colour.", colour.Fields(), &fields);
@@ -137,18 +142,19 @@ const SkinFrame& SkinTracker::Process(double time_s, const cv::Mat& bgr) {
     }
   }
   if (!object_trackers_.empty()) {
-    // Eq. (1)-(2) with skin competing, and skin first: a pixel that may be skin (P(skin) at
-    // least the detection's low threshold) stays skin, so that no object class eats into a
-    // face (dark skin and amber glass share colours, and a face with holes loses its head
-    // pose); of the rest, objects take what is more probably theirs than other foreground,
-    // and leave the skin image.
-    cv::threshold(probability_, skin_first_, low - 1, 255, cv::THRESH_BINARY);
+    // Eq. (1)-(2) with skin competing, and skin first: a pixel probably skin (P(skin) at
+    // least skin_first_probability) stays skin, so that no object class eats into a face
+    // (dark skin and amber glass share colours, and a face with holes loses its head pose);
+    // of the rest, objects take what is more probably theirs than other foreground, and
+    // leave the skin image.
+    const int skin_first = static_cast<int>(std::ceil(options_.skin_first_probability * 255.0 - 1e-9));
+    cv::threshold(probability_, skin_first_, skin_first - 1, 255, cv::THRESH_BINARY);
     object_colours_.ClassPosteriors(bgr, foreground_, &object_posteriors_, skin_first_);
     ClearObjectPixels(object_posteriors_.labels, &probability_);
   }
   DetectBlobs(probability_, options_.detection, &blobs_);
   tracker_.Track(time_s, blobs_);
-  classifier_.Update(tracker_.tracks());
+  classifier_.Update(tracker_.tracks(), foreground_);
   // Pieces of one object merge; a face and the hand in front of it, or two faces, do not.
   tracker_.MergeTogether(time_s, [&](const BlobTrack& a, const BlobTrack& b) {
     const Belief ba = classifier_.BeliefOf(a.id), bb = classifier_.BeliefOf(b.id);

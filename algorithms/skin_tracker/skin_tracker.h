@@ -27,6 +27,14 @@
 
 namespace posebench::skin_tracker {
 
+/// The object classes' blob detection: the skin's, without the opening, which would eat the
+/// thin necks and labels' edges of bottles that no patterned shirt draws.
+inline BlobDetectionOptions ObjectDetectionDefaults() {
+  BlobDetectionOptions o;
+  o.open_radius_px = 0;
+  return o;
+}
+
 /// Set by name as skin_tracker.NAME (`posebench run --set`, a suite's options).
 struct Options {
   BackgroundModelOptions background;
@@ -39,8 +47,13 @@ struct Options {
   ColourClassOptions objects;
   /// Hysteresis on an object class's posterior P(c_k | x) and the smallest object blob: the
   /// skin's thresholds, as the paper tracks object classes "in the same manner".
-  BlobDetectionOptions object_detection;
+  BlobDetectionOptions object_detection = ObjectDetectionDefaults();
   BlobTrackerOptions object_tracking;
+  /// P(skin | c) at which a pixel stays skin before the object classes compete for it: the
+  /// skin's high threshold. At the low one, once the online model had learnt a dark face, a
+  /// dark-skinned customer's amber bottle was kept as skin and lost (bartender_1: its worst
+  /// bottle 99.8 -> 90.4 % of frames).
+  double skin_first_probability = 0.5;
   /// A face track's pixels teach the online skin model (eq. 3's P_h) once its face belief is
   /// at least this ("tracks classified as facial tracks with high confidence").
   double confident_face_belief = 0.9;

@@ -1,6 +1,7 @@
 #include "algorithms/skin_tracker/blob_classifier.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 namespace posebench::skin_tracker {
 namespace {
@@ -67,6 +68,50 @@ TEST(BlobClassifierTest, ARaisedHandDoesNotTakeOverAFaceItsBeliefIsBuiltOn) {
   }
   EXPECT_EQ(classifier.ClassOf(1), BlobClass::kFace);
   EXPECT_EQ(classifier.ClassOf(2), BlobClass::kRightHand);
+}
+
+// Two compact, upright, still blobs of one size, neither above the other: a face on its own
+// and a hand resting in front of a body whose face is not a skin blob (a pale face on a pale
+// wall). Only the foreground above them tells them apart: the first has hair and then
+// background above it, the second the torso and head of its person. Both still look more like
+// faces than hands (compact, upright, still, no skin above), so the test is that the
+// silhouette moves the second's belief towards the hands by its likelihood ratio in a frame,
+// and leaves the first's a face. (Over many frames both reach the belief floor.)
+TEST(BlobClassifierTest, ABlobUnderTheSilhouetteLeansToAHandAndTheTopOfOneToAFace) {
+  const std::vector<BlobTrack> tracks = {Track(1, 100, 200, 15, 18), Track(2, 300, 200, 15, 18)};
+  cv::Mat foreground = cv::Mat::zeros(400, 400, CV_8U);
+  cv::rectangle(foreground, cv::Rect(80, 170, 41, 60), 255, cv::FILLED);   // hair, face, neck
+  cv::rectangle(foreground, cv::Rect(260, 40, 81, 200), 255, cv::FILLED);  // a body up to y 40
+  BlobClassifier classifier;
+  classifier.Update(tracks, foreground);
+  const Belief top = classifier.BeliefOf(1), under = classifier.BeliefOf(2);
+  EXPECT_EQ(classifier.ClassOf(1), BlobClass::kFace);
+  // One frame: the hand-to-face odds of the blob under the silhouette are (0.8 / 0.1)^0.3 /
+  // (0.2 / 0.9)^0.3 = 2.65 times the top one's (the floor mixes in 1 %: 2.5 is safe).
+  const double odds_top = (top[1] + top[2]) / top[0], odds_under = (under[1] + under[2]) / under[0];
+  EXPECT_GT(odds_under, 2.5 * odds_top);
+  for (int f = 1; f < 15; ++f) classifier.Update(tracks, foreground);
+  EXPECT_GT(classifier.BeliefOf(1)[0], 0.9);
+
+  // Without the mask the two are alike: the same belief, whatever it is.
+  BlobClassifier blind;
+  for (int f = 0; f < 15; ++f) blind.Update(tracks);
+  EXPECT_NEAR(blind.BeliefOf(1)[0], blind.BeliefOf(2)[0], 1e-12);
+}
+
+// A near person's hand hangs low beside a far neighbour's small face: in pixels the
+// neighbour's face is nearer, in face sizes (and with the drop below a face counting less than
+// a reach to the side) the hand's own is.
+TEST(BlobClassifierTest, AHangingHandBelongsToItsOwnLargeFaceNotANearerSmallOne) {
+  std::vector<BlobTrack> tracks = {Track(1, 100, 100, 30, 36), Track(2, 240, 150, 14, 17),
+                                   Track(3, 190, 340, 10, 12)};
+  BlobClassifier classifier;
+  for (int f = 0; f < 15; ++f) classifier.Update(tracks);
+  ASSERT_EQ(classifier.ClassOf(1), BlobClass::kFace);
+  ASSERT_EQ(classifier.ClassOf(2), BlobClass::kFace);
+  ASSERT_LT((tracks[2].mean_px - tracks[1].mean_px).norm(), (tracks[2].mean_px - tracks[0].mean_px).norm());
+  EXPECT_EQ(classifier.FaceOf(tracks, 2), 0);
+  EXPECT_EQ(classifier.ClassOf(3), BlobClass::kLeftHand);  // on the image's right of its face
 }
 
 TEST(BlobClassifierTest, EndedTracksAreForgottenAndUnknownOnesUniform) {

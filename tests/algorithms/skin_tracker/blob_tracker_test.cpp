@@ -34,6 +34,7 @@ TEST(BlobTrackerTest, DetectBlobsUsesHysteresis) {
   cv::rectangle(p, cv::Rect(10, 60, 3, 3), 255, cv::FILLED);    // seed, but too small
   BlobDetectionOptions options;
   options.close_radius_px = 0;
+  options.open_radius_px = 0;  // exact pixel counts (the opening takes the squares' corners)
   SkinBlobs blobs;
   DetectBlobs(p, options, &blobs);
   ASSERT_EQ(blobs.blobs.size(), 1u);
@@ -43,6 +44,39 @@ TEST(BlobTrackerTest, DetectBlobsUsesHysteresis) {
   EXPECT_EQ(blobs.pixels.size(), 400u);
   EXPECT_EQ(blobs.labels.at<int>(20, 60), 1);
   EXPECT_EQ(blobs.labels.at<int>(20, 20), 0);
+}
+
+// A face above a shirt whose pattern's blended edges pass for skin: a grid of 1-px lines,
+// joined to the face's chin. The opening (after the closing) removes the grid, so the face is
+// one compact blob and the grid no blob; a speckled hand (every other pixel skin, as camera
+// noise leaves a far hand near the threshold) is closed into a solid blob first and survives.
+TEST(BlobTrackerTest, DetectBlobsOpensAwayThinLinesButKeepsSpeckledSkin) {
+  cv::Mat p = cv::Mat::zeros(240, 320, CV_8U);
+  cv::circle(p, cv::Point(100, 50), 20, 255, cv::FILLED);
+  for (int y = 70; y < 200; y += 12) cv::line(p, cv::Point(60, y), cv::Point(140, y), 255, 1);
+  for (int x = 60; x <= 140; x += 12) cv::line(p, cv::Point(x, 70), cv::Point(x, 200), 255, 1);
+  for (int y = 100; y < 124; ++y) {
+    for (int x = 240; x < 260; ++x) {
+      if ((x + y) % 2 == 0) p.at<std::uint8_t>(y, x) = 255;
+    }
+  }
+  BlobDetectionOptions options;  // closing radius 2, then opening radius 1
+  SkinBlobs blobs;
+  DetectBlobs(p, options, &blobs);
+  ASSERT_EQ(blobs.blobs.size(), 2u);
+  const SkinBlobs::Blob& face = blobs.blobs[0];
+  EXPECT_NEAR(face.centroid_px.x(), 100.0, 1.0);
+  EXPECT_NEAR(face.centroid_px.y(), 50.0, 2.0);  // no grid pulling it down
+  EXPECT_LT(face.box.y + face.box.height, 80);
+  const SkinBlobs::Blob& hand = blobs.blobs[1];
+  EXPECT_NEAR(hand.centroid_px.x(), 249.5, 1.0);
+  EXPECT_GT(hand.area_px, 400);  // closed solid, not the 240 speckles
+
+  // Without the opening the grid hangs from the face as one blob.
+  options.open_radius_px = 0;
+  DetectBlobs(p, options, &blobs);
+  ASSERT_EQ(blobs.blobs.size(), 2u);
+  EXPECT_GT(blobs.blobs[0].box.y + blobs.blobs[0].box.height, 190);
 }
 
 TEST(BlobTrackerTest, TracksKeepTheirIdentityThroughAMergeAndSplit) {
@@ -134,6 +168,7 @@ std::vector<BlobTrack> TwoPiecesMovingTogether(
   BlobTracker tracker(options);
   BlobDetectionOptions detection;
   detection.close_radius_px = 0;
+  detection.open_radius_px = 0;  // the rectangles' corners stay: exact pixel counts
   SkinBlobs blobs;
   for (int f = 0; f < 30; ++f) {
     cv::Mat p = cv::Mat::zeros(240, 320, CV_8U);
