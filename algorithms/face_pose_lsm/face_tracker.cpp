@@ -458,10 +458,12 @@ void FaceTracker::UpdateFace(Face* face, const FaceObservation& obs, double time
     const double r = face->head.radius_px;
     if (symmetry->second < options_.frontal_min_symmetry ||
         std::abs(symmetry->first) > options_.frontal_axis_tolerance_fraction * r ||
-        std::abs(common::WrapAngle(face->yaw_rad)) > common::DegToRad(options_.frontal_max_correction_deg)) {
+        (!face->yaw_guessed &&
+         std::abs(common::WrapAngle(face->yaw_rad)) > common::DegToRad(options_.frontal_max_correction_deg))) {
       return;
     }
     face->yaw_rad = std::asin(std::clamp(symmetry->first / r, -1.0, 1.0));
+    face->yaw_guessed = false;
     out->anchored = true;
     if (out->has_yaw) out->yaw_rad = face->yaw_rad;
   };
@@ -491,6 +493,8 @@ void FaceTracker::UpdateFace(Face* face, const FaceObservation& obs, double time
         return;
       }
       yaw = std::asin(std::clamp(symmetry->first / r, -1.0, 1.0));
+      face->yaw_guessed = symmetry->second < options_.frontal_min_symmetry ||
+                          std::abs(symmetry->first) > options_.start_axis_tolerance_fraction * r;
     }
     face->accumulating = true;
     face->yaw_rad = yaw;

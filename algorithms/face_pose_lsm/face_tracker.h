@@ -71,11 +71,15 @@ struct Options {
   /// tracker starts on the back of a head, then does not start at a yaw it does not have.
   /// A face not seen face-on within start_timeout_s of its first frame starts anyway, at the
   /// yaw of its best symmetry axis (a guess: the axis of a face turned far drifts no farther
-  /// than the search radius, about 20 deg), and the anchoring corrects it once the face turns
-  /// to the camera. Seconds.
+  /// than the search radius, about 20 deg), and the first face-on view anchors it however far
+  /// off the guess was. Seconds. 10 s, not sooner: a customer who walks in side on is a face
+  /// for seconds before facing the robot, and a guess that starts 80 deg off then follows the
+  /// turn to the camera as far off (ci_torso_rgbd_two_users, 1 s: head yaw mean error 15.8
+  /// deg; never: 3.2; paper002's bars: no worse by more than 1.4 points of success, and
+  /// bartender_3 8.6 points better).
   bool start_face_on = true;
   double start_axis_tolerance_fraction = 0.25;
-  double start_timeout_s = 1.0;
+  double start_timeout_s = 10.0;
   /// Face-on anchoring. The accumulation drifts, and a turn it could not follow (the back of
   /// the head, a fast turn) leaves an offset that lasts. A face seen face-on is left-right
   /// mirror symmetric about the vertical through the head's centre: where the face's
@@ -186,6 +190,10 @@ class FaceTracker {
     double first_seen_s = 0.0;   ///< its (re)start
     int face_frames = 0;  ///< frames classified as a face
     bool accumulating = false;  ///< started: its yaw is known
+    /// Started at start_timeout_s without a face-on view: its yaw is a guess until the first
+    /// face-on view anchors it, whatever the correction (frontal_max_correction_deg guards a
+    /// yaw that was seen, not guessed).
+    bool yaw_guessed = false;
     double yaw_rad = 0.0;
     bool has_template = false;
     Template tmpl;

@@ -39,9 +39,12 @@ double Albedo(double lon, double lat) {
   return std::clamp(v, 0.0, 255.0);
 }
 
+// A face that is its own mirror image about longitude 0, as a face seen face-on is.
+double SymmetricAlbedo(double lon, double lat) { return Albedo(std::abs(lon), lat); }
+
 // The head turned by yaw_rad (posebench's sign: + to its own left, which moves its face to the
 // camera's +x), in front of a plain wall, with its foreground mask.
-void Render(const Scene& s, double yaw_rad, cv::Mat* bgr, cv::Mat* mask) {
+void Render(const Scene& s, double yaw_rad, cv::Mat* bgr, cv::Mat* mask, double (*albedo)(double, double) = Albedo) {
   bgr->create(kHeight, kWidth, CV_8UC3);
   mask->create(kHeight, kWidth, CV_8U);
   bgr->setTo(cv::Scalar(200, 205, 210));
@@ -56,7 +59,7 @@ void Render(const Scene& s, double yaw_rad, cv::Mat* bgr, cv::Mat* mask) {
       // Head frame: x to the camera's right, y up (world up is camera -y), z towards the camera.
       const double hx = n.x(), hy = -n.y(), hz = -n.z();
       const double lon = std::atan2(hx, hz) - yaw_rad, lat = std::asin(std::clamp(hy, -1.0, 1.0));
-      const auto v = static_cast<std::uint8_t>(std::lround(Albedo(lon, lat)));
+      const auto v = static_cast<std::uint8_t>(std::lround(albedo(lon, lat)));
       bgr->at<cv::Vec3b>(y, x) = cv::Vec3b(v, v, v);
       mask->at<std::uint8_t>(y, x) = 255;
     }
@@ -167,6 +170,42 @@ TEST(FaceTrackerTest, FailuresAreReportedAndTheTrackGoesOn) {
   hand.track_id = 9;
   hand.is_face = false;
   EXPECT_EQ(tracker.Update(8 / 15.0, bgr, mask, s.camera, s.T_world_camera, {hand}).size(), 0u);
+}
+
+// A face first seen turned 70 deg, for longer than start_timeout_s, starts at a guess (its
+// best symmetry axis, near the head's centre, so within about 20 deg of face-on). It then
+// turns to the camera: the accumulation follows the 70 deg turn from the guess and ends
+// about 70 deg off face-on, beyond the 60 deg the anchoring corrects for a yaw that was seen.
+// A guessed yaw is anchored whatever the correction: face-on, the yaw is the symmetry's.
+TEST(FaceTrackerTest, AGuessedStartIsAnchoredAtTheFirstFaceOnView) {
+  const Scene s;
+  Options o = SphereOptions();
+  o.start_face_on = true;
+  o.frontal_anchoring = true;
+  o.start_timeout_s = 0.2;
+  FaceTracker tracker(o);
+  cv::Mat bgr, mask;
+  double time_s = 0.0;
+  bool started = false;
+  double started_yaw_deg = 0.0;
+  for (int i = 0; i < 6; ++i, time_s += 1 / 15.0) {
+    Render(s, 70.0 * kDeg, &bgr, &mask, SymmetricAlbedo);
+    const FaceResult r = tracker.Update(time_s, bgr, mask, s.camera, s.T_world_camera, {Face(s)})[0];
+    if (r.started) started = true, started_yaw_deg = common::RadToDeg(r.yaw_rad);
+  }
+  ASSERT_TRUE(started);
+  EXPECT_LT(std::abs(started_yaw_deg), 40.0);  // a guess, far from the 70 deg it has
+  bool anchored = false;
+  FaceResult last;
+  for (int i = 1; i <= 28 + 3; ++i, time_s += 1 / 15.0) {
+    const double yaw_deg = std::max(0.0, 70.0 - 2.5 * i);
+    Render(s, yaw_deg * kDeg, &bgr, &mask, SymmetricAlbedo);
+    last = tracker.Update(time_s, bgr, mask, s.camera, s.T_world_camera, {Face(s)})[0];
+    anchored = anchored || last.anchored;
+  }
+  EXPECT_TRUE(anchored);
+  ASSERT_TRUE(last.has_yaw) << last.detail;
+  EXPECT_LT(std::abs(common::RadToDeg(last.yaw_rad)), 5.0);
 }
 
 TEST(FaceTrackerTest, OptionsAreCheckedAndNamed) {
