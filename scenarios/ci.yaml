@@ -146,6 +146,9 @@ check:
     ci_bartender/torso_rgbd/torso_yaw.dp_percent: {min: 55}              # [75.3 %: four customers, hands at faces]
     ci_bartender/torso_rgbd/detection.false_detections: {max: 60}        # [27]
     ci_bartender/torso_rgbd/torso_yaw.std_error_deg: {max: 16}           # [7.8 deg]
+    # [97.7 deg: one frame of a customer whose hand is at his face and whose neighbour's arm
+    # crosses his chest; torso_rgbd's 90 above is for one user; a front/back flip is 180]
+    ci_bartender/torso_rgbd/torso_yaw.max_error_deg: {max: 135}
     ci_bartender/torso_rgbd/joints.l_shoulder.ade_m: {max: 0.15}         # [0.070 m]
     ci_bartender/torso_rgbd/joints.r_shoulder.ade_m: {max: 0.2}          # [0.097 m]
     ci_head_turning/torso_rgbd/torso_yaw.mean_error_deg: {max: 20}       # [8.3 deg: the body turns with the head]

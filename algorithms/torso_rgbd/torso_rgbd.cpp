@@ -106,6 +106,7 @@ bool Options::IsValid(std::string* error) const {
     return Fail(error, "max_turn_rate_dps must be > 0 and turn_margin_deg >= 0");
   }
   if (!(reacquire_memory_s >= 0.0)) return Fail(error, "reacquire_memory_s must be >= 0");
+  if (!(start_max_yaw_deg >= 0.0 && start_max_yaw_deg <= 180.0)) return Fail(error, "start_max_yaw_deg must be in [0, 180]");
   if (confirm_frames < 0 || !(confirm_turn_deg >= 0.0) || !(confirm_memory_s >= 0.0)) {
     return Fail(error, "need confirm_frames >= 0, confirm_turn_deg >= 0 and confirm_memory_s >= 0");
   }
@@ -166,6 +167,7 @@ std::vector<common::OptionField> Options::Fields() {
       {"confirm_frames", "frames", "a user found again far off the last yaw is confirmed over this many frames", &confirm_frames},
       {"confirm_turn_deg", "deg", "found again further than this from the last yaw needs confirming", &confirm_turn_deg},
       {"confirm_memory_s", "s", "the last yaw counts this long for confirming", &confirm_memory_s},
+      {"start_max_yaw_deg", "deg", "a user's first yaw further than this from the camera is refused", &start_max_yaw_deg},
       {"face_memory_frames", "frames", "a face track stays a face through this many frames classified otherwise",
        &face_memory_frames},
       {"face_memory_max_frames", "frames", "plus the frames it was classified a face, up to this many",
@@ -493,6 +495,13 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
                                               " deg from the last yaw: confirming over the next frames");
       return;
     }
+  }
+  if (!user->has_yaw && !coasting && std::abs(common::RadToDeg(out->torso_yaw_rad)) > options_.start_max_yaw_deg) {
+    user->missed = options_.max_missed_frames + 1;  // the filters start again from the next pair
+    fail(common::Failure::kImplausible, "first seen " + std::to_string(static_cast<int>(common::RadToDeg(out->torso_yaw_rad))) +
+                                            " deg from the camera, side on: front and back are not told apart until "
+                                            "the user turns towards the camera (start_max_yaw_deg)");
+    return;
   }
   if (user->has_yaw) {
     const double turned_deg = std::abs(common::RadToDeg(common::WrapAngle(out->torso_yaw_rad - user->last_yaw_rad)));

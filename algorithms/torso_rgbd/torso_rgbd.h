@@ -160,6 +160,13 @@ struct Options {
   int confirm_frames = 3;
   double confirm_turn_deg = 45.0;
   double confirm_memory_s = 3.0;
+  /// A user's first yaw further than this from the camera is refused ("implausible") and the
+  /// shoulder filters start again next frame: seen side on, the first pair is as often the
+  /// back's curve as the far shoulder, and a track started on it reports the user turned the
+  /// other way round, about 180 deg off, for as long as the gates hold it (a customer walking
+  /// in side on at 65-80 deg was reported at -120 to -170). The user is estimated from the
+  /// first frame that shows them turned towards the camera. Degrees; 180 switches it off.
+  double start_max_yaw_deg = 60.0;
   /// Coasting (not in the paper): turned side on, the far shoulder is hidden and the outline
   /// has no pair, but the torso's surface still shows how it is turned. A user whose shoulders
   /// are lost within coast_s of the last frame they were reported with them, last turned at

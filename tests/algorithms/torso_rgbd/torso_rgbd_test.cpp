@@ -505,6 +505,33 @@ TEST(TorsoTrackerTest, AUserFoundAgainOffTheLastYawIsConfirmedOverTheNextFrames)
   for (int frame = 16; frame < 22; ++frame) EXPECT_TRUE(unconfirmed[frame].ok) << frame << ": " << unconfirmed[frame].detail;
 }
 
+// A user's first yaw further than start_max_yaw_deg from the camera is refused, and the filters
+// start again from the next frame's pair, until a yaw within it. The scene faces the camera
+// (its yaw measured 0.1 deg), so a bound of 0 refuses every frame and 5 none.
+TEST(TorsoTrackerTest, AUsersFirstYawFarFromTheCameraIsRefusedAndTheFiltersStartAgain) {
+  const SteppedScene stepped;
+  auto run = [&](double start_max_yaw_deg) {
+    Options options = SceneOptions();
+    options.start_max_yaw_deg = start_max_yaw_deg;
+    TorsoTracker tracker{options};
+    tracker.Reset(std::vector<cv::Mat>(5, Room()));
+    std::vector<UserResult> out;
+    for (int frame = 0; frame < 12; ++frame) {
+      const std::vector<UserResult>& users =
+          tracker.Process(frame / 30.0, stepped.bgr, stepped.depth, stepped.scene.camera, stepped.T_world_camera);
+      if (frame >= 3) out.push_back(users.size() == 1 ? users[0] : UserResult{});
+    }
+    return out;
+  };
+  for (const UserResult& u : run(0.0)) {
+    EXPECT_FALSE(u.ok);
+    EXPECT_TRUE(u.pair_measured);  // a new pair each frame: the filters started again
+    EXPECT_EQ(u.failure, common::Failure::kImplausible);
+    EXPECT_NE(u.detail.find("side on"), std::string::npos) << u.detail;
+  }
+  for (const UserResult& u : run(5.0)) EXPECT_TRUE(u.ok) << u.detail;
+}
+
 TEST(TorsoRgbdTest, DepthDropoutsNaNsAndInfinitiesDoNotBreakIt) {
   // A Kinect's depth has holes; a converted one may hold NaN or infinity. Every 7th pixel is
   // one of them (0, NaN, +inf in turn): the user is still found, the shoulders still in place
