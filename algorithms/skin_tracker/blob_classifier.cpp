@@ -58,11 +58,41 @@ struct Features {
   int under = -1;            ///< under the silhouette: 1 yes, 0 no, -1 not known
 };
 
-// The median, over the middle half of the track's columns, of the foreground run straight
-// above the track's top pixel in that column, in pixels; -1 without pixels. A run that reaches
-// the image's top counts as long as it is (the head may be cut there).
-double ForegroundAbove(const BlobTrack& t, const cv::Mat& foreground) {
-  if (t.pixels.empty()) return -1.0;
+// Through a gap of up to this many background pixels a run of foreground goes on: a striped
+// shirt's pale stripes on a pale wall leave such gaps in the silhouette.
+constexpr int kForegroundGapPx = 2;
+
+// Foreground at (y, x), treating pixels outside the image as background.
+bool Fg(const cv::Mat& foreground, int y, int x) {
+  return y >= 0 && y < foreground.rows && x >= 0 && x < foreground.cols && foreground.at<std::uint8_t>(y, x) != 0;
+}
+
+// How far the silhouette goes on from (y, x) in steps of (dy, dx), gaps of kForegroundGapPx
+// bridged: the number of steps to its last foreground pixel (0 when (y, x) is its end).
+int ForegroundRun(const cv::Mat& foreground, int y, int x, int dy, int dx) {
+  int last = 0, gap = 0;
+  for (int k = 1;; ++k) {
+    const int yy = y + k * dy, xx = x + k * dx;
+    if (yy < 0 || yy >= foreground.rows || xx < 0 || xx >= foreground.cols) return last;
+    if (Fg(foreground, yy, xx)) {
+      last = k;
+      gap = 0;
+    } else if (++gap > kForegroundGapPx) {
+      return last;
+    }
+  }
+}
+
+// The silhouette above a track: the median, over the middle half of its columns, of the
+// foreground run straight up from its top pixel in that column (pixels), and the silhouette's
+// width on the row above its top at its centre column (pixels; 0 when that is background).
+// False without pixels.
+struct Above {
+  double run_px = 0.0;
+  double width_px = 0.0;
+};
+bool SilhouetteAbove(const BlobTrack& t, const cv::Mat& foreground, Above* out) {
+  if (t.pixels.empty()) return false;
   int x_min = t.pixels.front().x, x_max = x_min;
   for (const cv::Point& p : t.pixels) {
     x_min = std::min(x_min, p.x);
@@ -81,13 +111,18 @@ double ForegroundAbove(const BlobTrack& t, const cv::Mat& foreground) {
   for (int x = from; x <= to; ++x) {
     const int y0 = top[static_cast<std::size_t>(x - from)];
     if (y0 >= foreground.rows) continue;
-    int y = y0 - 1;
-    while (y >= 0 && foreground.at<std::uint8_t>(y, x) != 0) --y;
-    runs.push_back(y0 - 1 - y);
+    runs.push_back(ForegroundRun(foreground, y0, x, -1, 0));
   }
-  if (runs.empty()) return -1.0;
+  if (runs.empty()) return false;
   std::nth_element(runs.begin(), runs.begin() + static_cast<std::ptrdiff_t>(runs.size() / 2), runs.end());
-  return runs[runs.size() / 2];
+  out->run_px = runs[runs.size() / 2];
+  const int xc = std::clamp(static_cast<int>(std::lround(t.mean_px.x())), from, to);
+  const int yw = top[static_cast<std::size_t>(xc - from)] - 1;
+  out->width_px = 0.0;
+  if (Fg(foreground, yw, xc)) {
+    out->width_px = 1 + ForegroundRun(foreground, yw, xc, 0, -1) + ForegroundRun(foreground, yw, xc, 0, 1);
+  }
+  return true;
 }
 
 int ArgMax(const Belief& b) {
@@ -111,7 +146,7 @@ bool BlobClassifierOptions::IsValid(std::string* error) const {
   for (double p : {face_top_probability, hand_top_probability}) {
     if (!(p > 0.0 && p < 1.0)) return fail("top probabilities must be in (0, 1)");
   }
-  if (!(under_silhouette_diameters > 0.0)) return fail("under_silhouette_diameters must be > 0");
+  if (!(under_silhouette_widths > 0.0)) return fail("under_silhouette_widths must be > 0");
   for (double p : {face_under_probability, hand_under_probability}) {
     if (!(p > 0.0 && p < 1.0)) return fail("under probabilities must be in (0, 1)");
   }
@@ -198,8 +233,10 @@ void BlobClassifier::Update(const std::vector<BlobTrack>& tracks, const cv::Mat&
     const Eigen::Vector2d own = t.Velocity();
     f.speed = (body_blobs > 0 ? own - body_velocity / body_blobs : own).norm() / diameter;
     if (!foreground.empty()) {
-      const double above_px = ForegroundAbove(t, foreground);
-      if (above_px >= 0.0) f.under = above_px > options_.under_silhouette_diameters * diameter ? 1 : 0;
+      Above above;
+      if (SilhouetteAbove(t, foreground, &above)) {
+        f.under = above.run_px > options_.under_silhouette_widths * std::max(above.width_px, 1.0) ? 1 : 0;
+      }
     }
     const int face = FaceOf(tracks, i);
     if (face >= 0) {
@@ -268,7 +305,7 @@ std::vector<common::OptionField> BlobClassifierOptions::Fields() {
       {"above_gap_diameters", "diameters", "how much higher \"above\" is", &above_gap_diameters},
       {"side_scale_diameters", "face diameters", "scale of the left / right logistic", &side_scale_diameters},
       {"hand_face_max_diameters", "face diameters", "farthest a hand may be from its face", &hand_face_max_diameters},
-      {"under_silhouette_diameters", "diameters", "foreground run above a blob that puts it under the silhouette", &under_silhouette_diameters},
+      {"under_silhouette_widths", "widths", "foreground run above a blob, in the silhouette's widths there, that puts it under the silhouette", &under_silhouette_widths},
       {"face_under_probability", "probability", "a face is under the silhouette", &face_under_probability},
       {"hand_under_probability", "probability", "a hand is under the silhouette", &hand_under_probability},
   };

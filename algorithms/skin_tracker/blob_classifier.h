@@ -68,9 +68,12 @@ struct BlobClassifierOptions {
   /// face is the top of its person's silhouette, with only hair above it, while a hand before
   /// the body or hanging beside it has the torso, the arm or the head above it. A blob is
   /// "under the silhouette" when, over the middle half of its columns, the median run of
-  /// foreground straight above its top is longer than this many of its diameters (hair is
-  /// about half a face high).
-  double under_silhouette_diameters = 0.8;
+  /// foreground straight above its top is longer than this many times the silhouette's width
+  /// on the row above its top: hair is less than half a head's width high, a torso and head
+  /// above a hand before the chest are more than the torso is wide, an arm above a hanging
+  /// hand many times the arm's width. (Widths, not the blob's diameters: a face seen in
+  /// profile is a small blob under the same hair.) Gaps of 2 px in the silhouette are bridged.
+  double under_silhouette_widths = 0.8;
   /// Probability of being under the silhouette: a face only behind someone taller or under a
   /// hand or a bottle held above it; a hand unless it is raised above the head.
   double face_under_probability = 0.1;

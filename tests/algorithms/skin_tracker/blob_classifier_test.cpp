@@ -99,6 +99,23 @@ TEST(BlobClassifierTest, ABlobUnderTheSilhouetteLeansToAHandAndTheTopOfOneToAFac
   EXPECT_NEAR(blind.BeliefOf(1)[0], blind.BeliefOf(2)[0], 1e-12);
 }
 
+// The silhouette's height above a blob is judged against its width there, not the blob's size:
+// a face turned to profile is a small skin blob (the cheek) under the same hair, and is still
+// the top of its silhouette; a hand before a striped shirt, whose pale stripes leave 2-px gaps
+// in the foreground, is still under it.
+TEST(BlobClassifierTest, AProfilesSmallBlobUnderItsHairIsTheTopAndAStripedTorsoStillCovers) {
+  const std::vector<BlobTrack> tracks = {Track(1, 100, 200, 6, 8), Track(2, 300, 200, 6, 8)};
+  cv::Mat foreground = cv::Mat::zeros(400, 400, CV_8U);
+  cv::rectangle(foreground, cv::Rect(80, 172, 41, 60), 255, cv::FILLED);   // hair 20 px over a 41 px head
+  cv::rectangle(foreground, cv::Rect(260, 40, 81, 200), 255, cv::FILLED);  // a torso and head above
+  for (int y = 60; y < 188; y += 8) foreground.rowRange(y, y + 2).colRange(260, 341).setTo(0);  // 2-px stripes
+  BlobClassifier classifier;
+  classifier.Update(tracks, foreground);
+  const Belief top = classifier.BeliefOf(1), under = classifier.BeliefOf(2);
+  // As in the test above: one frame moves the second's hand odds 2.65 times the first's.
+  EXPECT_GT((under[1] + under[2]) / under[0], 2.5 * (top[1] + top[2]) / top[0]);
+}
+
 // A near person's hand hangs low beside a far neighbour's small face: in pixels the
 // neighbour's face is nearer, in face sizes (and with the drop below a face counting less than
 // a reach to the side) the hand's own is.
