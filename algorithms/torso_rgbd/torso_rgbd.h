@@ -165,7 +165,11 @@ struct Options {
   /// back's curve as the far shoulder, and a track started on it reports the user turned the
   /// other way round, about 180 deg off, for as long as the gates hold it (a customer walking
   /// in side on at 65-80 deg was reported at -120 to -170). The user is estimated from the
-  /// first frame that shows them turned towards the camera. Degrees; 180 switches it off.
+  /// first frame that shows them turned towards the camera. The refused pair still counts as
+  /// the last measured one for reacquire_memory_s (a pair found again within it may turn from
+  /// it only as far as the turn rate allows): freeing the next pair from it was measured and
+  /// dropped (two_users yaw mean/std 3.7/7.0 -> 6.9/21.5 deg, the flips back). Degrees; 180
+  /// switches it off.
   double start_max_yaw_deg = 60.0;
   /// Coasting (not in the paper): turned side on, the far shoulder is hidden and the outline
   /// has no pair, but the torso's surface still shows how it is turned. A user whose shoulders
