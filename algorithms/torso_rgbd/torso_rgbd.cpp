@@ -167,6 +167,7 @@ std::vector<common::OptionField> Options::Fields() {
       {"confirm_frames", "frames", "a user found again far off the last yaw is confirmed over this many frames", &confirm_frames},
       {"confirm_turn_deg", "deg", "found again further than this from the last yaw needs confirming", &confirm_turn_deg},
       {"confirm_memory_s", "s", "the last yaw counts this long for confirming", &confirm_memory_s},
+      {"confirm_swap", "", "a user found again nearly turned round is read with the pair's left and right swapped", &confirm_swap},
       {"start_max_yaw_deg", "deg", "a user's first yaw further than this from the camera is refused", &start_max_yaw_deg},
       {"face_memory_frames", "frames", "a face track stays a face through this many frames classified otherwise",
        &face_memory_frames},
@@ -460,8 +461,8 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
     return;
   }
 
-  const Eigen::Vector3d left_m = user->shoulder[0].position_m();
-  const Eigen::Vector3d right_m = user->shoulder[1].position_m();
+  Eigen::Vector3d left_m = user->shoulder[0].position_m();
+  Eigen::Vector3d right_m = user->shoulder[1].position_m();
   if (!coasting &&
       !FitTorso(right_m, left_m, up_m, H, depth_m, silhouette, measured && pair.found ? detection : nullptr, out)) {
     return;
@@ -477,12 +478,31 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
   if (forward.dot(front) < 0.0) forward = -forward;
   Eigen::Vector3d up_axis = torso.Axis(1);
   if (up_axis.dot(up_m) < 0.0) up_axis = -up_axis;
-  const Eigen::Vector3d forward_w = R_wc * forward, up_w = R_wc * up_axis;
   const Eigen::Vector3d centre_w = T_world_camera * torso.centre_m;
   const Eigen::Vector3d to_camera_w = T_world_camera.translation() - centre_w;
-  const double heading = std::atan2(forward_w.x(), forward_w.z());
+  const double camera_heading = std::atan2(to_camera_w.x(), to_camera_w.z());
+  auto heading_of = [&](const Eigen::Vector3d& f) {
+    const Eigen::Vector3d f_w = R_wc * f;
+    return std::atan2(f_w.x(), f_w.z());
+  };
+  // Found again nearly turned round from the last yaw (within confirm_turn_deg of the
+  // opposite): side on, the back's curve took the far shoulder's place and the pair's left and
+  // right are each other's. The pair is read the other way round: its filters swapped, the
+  // front the other side.
+  if (options_.confirm_swap && user->confirm_frames_left > 0 && !coasting) {
+    const double off_deg =
+        std::abs(common::RadToDeg(common::WrapAngle(heading_of(forward) - camera_heading - user->last_yaw_rad)));
+    if (off_deg >= 180.0 - options_.confirm_turn_deg) {
+      std::swap(user->shoulder[0], user->shoulder[1]);
+      std::swap(left_m, right_m);
+      user->last_lateral_m = -user->last_lateral_m;
+      forward = -forward;
+    }
+  }
+  const Eigen::Vector3d up_w = R_wc * up_axis;
+  const double heading = heading_of(forward);
   out->torso_heading_world_rad = heading;
-  out->torso_yaw_rad = common::WrapAngle(heading - std::atan2(to_camera_w.x(), to_camera_w.z()));
+  out->torso_yaw_rad = common::WrapAngle(heading - camera_heading);
   const Eigen::Vector3d fh(std::sin(heading), 0.0, std::cos(heading));
   const Eigen::Vector3d lh = Eigen::Vector3d::UnitY().cross(fh);  // the user's left, horizontal
   if (user->confirm_frames_left > 0 && !coasting) {

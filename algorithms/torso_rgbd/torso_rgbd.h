@@ -160,6 +160,10 @@ struct Options {
   int confirm_frames = 3;
   double confirm_turn_deg = 45.0;
   double confirm_memory_s = 3.0;
+  /// A user found again within confirm_turn_deg of turned round from the last yaw is read with
+  /// the pair's left and right swapped (filters too), so facing the other way: side on, the
+  /// back's curve takes the far shoulder's place and the pair comes out mirrored.
+  bool confirm_swap = true;
   /// A user's first yaw further than this from the camera is refused ("implausible") and the
   /// shoulder filters start again next frame: seen side on, the first pair is as often the
   /// back's curve as the far shoulder, and a track started on it reports the user turned the

@@ -505,6 +505,46 @@ TEST(TorsoTrackerTest, AUserFoundAgainOffTheLastYawIsConfirmedOverTheNextFrames)
   for (int frame = 16; frame < 22; ++frame) EXPECT_TRUE(unconfirmed[frame].ok) << frame << ": " << unconfirmed[frame].detail;
 }
 
+// Found again within confirm_turn_deg of turned round from the last yaw, the pair is read the
+// other way round (confirm_swap): its filters swapped, the user facing the other way. The test
+// makes every re-found pair one to swap, confirm_turn_deg 180 (so "within 180 of turned round"
+// holds for the re-found pair's own yaw of about 0): read swapped, the user has turned about
+// 180 deg since the last yaw, which the turn-rate check refuses and names; without
+// confirm_swap the pair is read as found, facing the camera.
+TEST(TorsoTrackerTest, AUserFoundAgainTurnedRoundIsReadWithThePairSwapped) {
+  const SteppedScene stepped;
+  const synthetic::PersonScene& scene = stepped.scene;
+  auto run = [&](bool swap) {
+    Options options = SteppedScene::LosingOptions();
+    options.coast_s = 0.0;
+    options.confirm_turn_deg = 180.0;
+    options.confirm_swap = swap;
+    TorsoTracker tracker{options};
+    tracker.Reset(std::vector<cv::Mat>(5, Room()));
+    UserResult found_again;
+    for (int frame = 0; frame < 17; ++frame) {
+      const bool before = frame < 15;
+      const std::vector<UserResult>& users =
+          tracker.Process(frame / 30.0, before ? stepped.bgr : stepped.moved_bgr, before ? stepped.depth : stepped.moved_depth,
+                          scene.camera, stepped.T_world_camera);
+      if (frame == 16) {
+        EXPECT_EQ(users.size(), 1u);
+        if (users.size() == 1) found_again = users[0];
+      }
+    }
+    return found_again;
+  };
+  const UserResult kept = run(false);
+  ASSERT_TRUE(kept.ok) << kept.detail;
+  EXPECT_TRUE(kept.pair_measured);
+  EXPECT_LT(std::abs(common::RadToDeg(kept.torso_yaw_rad)), 5.0);
+  const UserResult swapped = run(true);
+  EXPECT_FALSE(swapped.ok);
+  EXPECT_TRUE(swapped.pair_measured);
+  EXPECT_EQ(swapped.failure, common::Failure::kImplausible);
+  EXPECT_NE(swapped.detail.find("torso turned 17"), std::string::npos) << swapped.detail;  // 175-179 deg
+}
+
 // A user's first yaw further than start_max_yaw_deg from the camera is refused, and the filters
 // start again from the next frame's pair, until a yaw within it. The scene faces the camera
 // (its yaw measured 0.1 deg), so a bound of 0 refuses every frame and 5 none.
