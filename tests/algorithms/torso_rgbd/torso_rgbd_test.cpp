@@ -416,6 +416,23 @@ struct SteppedScene {
     return options;
   }
 
+  // A tracker with these options over `frames` frames at 30 frames/s: the scene for the first
+  // kStepFrame, the stepped one after. Each frame's one user, or a default (not ok) result when
+  // the frame has another number of users.
+  static constexpr int kStepFrame = 15;
+  std::vector<UserResult> Run(const Options& options, int frames) const {
+    TorsoTracker tracker{options};
+    tracker.Reset(std::vector<cv::Mat>(5, Room()));
+    std::vector<UserResult> out;
+    for (int frame = 0; frame < frames; ++frame) {
+      const bool before = frame < kStepFrame;
+      const std::vector<UserResult>& users = tracker.Process(frame / 30.0, before ? bgr : moved_bgr,
+                                                             before ? depth : moved_depth, scene.camera, T_world_camera);
+      out.push_back(users.size() == 1 ? users[0] : UserResult{});
+    }
+    return out;
+  }
+
   static synthetic::PersonScene Stepped(synthetic::PersonScene s) {
     s.head.centre_m.x() += kStepM;
     for (synthetic::Sphere& sphere : s.shoulder) sphere.centre_m.x() += kStepM;
@@ -433,22 +450,15 @@ struct SteppedScene {
 // one, without shoulders; with coasting off the frame has no estimate.
 TEST(TorsoTrackerTest, AUserWhoseShouldersAreLostCoastsOnTheTorsoAlone) {
   const SteppedScene stepped;
-  const synthetic::PersonScene& scene = stepped.scene;
-  const cv::Mat &depth = stepped.depth, &moved_depth = stepped.moved_depth, &bgr = stepped.bgr, &moved_bgr = stepped.moved_bgr;
-  const Eigen::Isometry3d& T_world_camera = stepped.T_world_camera;
   auto run = [&](double coast_s) {
     Options options = SteppedScene::LosingOptions();
     options.coast_s = coast_s;
     options.coast_min_yaw_deg = 0.0;  // the scene faces the camera
-    TorsoTracker tracker{options};
-    tracker.Reset(std::vector<cv::Mat>(5, Room()));
-    for (int frame = 0; frame < 15; ++frame) {
-      const std::vector<UserResult>& users = tracker.Process(frame / 30.0, bgr, depth, scene.camera, T_world_camera);
-      EXPECT_TRUE(frame < 3 || (users.size() == 1 && users[0].ok && users[0].pair_measured)) << frame;
+    const std::vector<UserResult> users = stepped.Run(options, SteppedScene::kStepFrame + 1);
+    for (int frame = 3; frame < SteppedScene::kStepFrame; ++frame) {
+      EXPECT_TRUE(users[frame].ok && users[frame].pair_measured) << frame;
     }
-    const std::vector<UserResult> users = tracker.Process(15 / 30.0, moved_bgr, moved_depth, scene.camera, T_world_camera);
-    EXPECT_EQ(users.size(), 1u);
-    return users.empty() ? UserResult{} : users[0];
+    return users.back();
   };
   const UserResult coasted = run(2.0);
   ASSERT_TRUE(coasted.ok) << coasted.detail;
@@ -471,24 +481,12 @@ TEST(TorsoTrackerTest, AUserWhoseShouldersAreLostCoastsOnTheTorsoAlone) {
 // 6 cm step with coasting off.
 TEST(TorsoTrackerTest, AUserFoundAgainOffTheLastYawIsConfirmedOverTheNextFrames) {
   const SteppedScene stepped;
-  const synthetic::PersonScene& scene = stepped.scene;
-  const cv::Mat &depth = stepped.depth, &moved_depth = stepped.moved_depth, &bgr = stepped.bgr, &moved_bgr = stepped.moved_bgr;
-  const Eigen::Isometry3d& T_world_camera = stepped.T_world_camera;
   auto run = [&](int confirm_frames) {
     Options options = SteppedScene::LosingOptions();
     options.coast_s = 0.0;
     options.confirm_frames = confirm_frames;
     options.confirm_turn_deg = 0.0;
-    TorsoTracker tracker{options};
-    tracker.Reset(std::vector<cv::Mat>(5, Room()));
-    std::vector<UserResult> out;
-    for (int frame = 0; frame < 22; ++frame) {
-      const bool before = frame < 15;
-      const std::vector<UserResult>& users = tracker.Process(frame / 30.0, before ? bgr : moved_bgr,
-                                                             before ? depth : moved_depth, scene.camera, T_world_camera);
-      out.push_back(users.size() == 1 ? users[0] : UserResult{});
-    }
-    return out;
+    return stepped.Run(options, 22);
   };
   const std::vector<UserResult> confirmed = run(3);
   EXPECT_TRUE(confirmed[14].ok);
@@ -513,26 +511,12 @@ TEST(TorsoTrackerTest, AUserFoundAgainOffTheLastYawIsConfirmedOverTheNextFrames)
 // confirm_swap the pair is read as found, facing the camera.
 TEST(TorsoTrackerTest, AUserFoundAgainTurnedRoundIsReadWithThePairSwapped) {
   const SteppedScene stepped;
-  const synthetic::PersonScene& scene = stepped.scene;
   auto run = [&](bool swap) {
     Options options = SteppedScene::LosingOptions();
     options.coast_s = 0.0;
     options.confirm_turn_deg = 180.0;
     options.confirm_swap = swap;
-    TorsoTracker tracker{options};
-    tracker.Reset(std::vector<cv::Mat>(5, Room()));
-    UserResult found_again;
-    for (int frame = 0; frame < 17; ++frame) {
-      const bool before = frame < 15;
-      const std::vector<UserResult>& users =
-          tracker.Process(frame / 30.0, before ? stepped.bgr : stepped.moved_bgr, before ? stepped.depth : stepped.moved_depth,
-                          scene.camera, stepped.T_world_camera);
-      if (frame == 16) {
-        EXPECT_EQ(users.size(), 1u);
-        if (users.size() == 1) found_again = users[0];
-      }
-    }
-    return found_again;
+    return stepped.Run(options, SteppedScene::kStepFrame + 2).back();  // the first frame found again
   };
   const UserResult kept = run(false);
   ASSERT_TRUE(kept.ok) << kept.detail;
@@ -553,15 +537,9 @@ TEST(TorsoTrackerTest, AUsersFirstYawFarFromTheCameraIsRefusedAndTheFiltersStart
   auto run = [&](double start_max_yaw_deg) {
     Options options = SceneOptions();
     options.start_max_yaw_deg = start_max_yaw_deg;
-    TorsoTracker tracker{options};
-    tracker.Reset(std::vector<cv::Mat>(5, Room()));
-    std::vector<UserResult> out;
-    for (int frame = 0; frame < 12; ++frame) {
-      const std::vector<UserResult>& users =
-          tracker.Process(frame / 30.0, stepped.bgr, stepped.depth, stepped.scene.camera, stepped.T_world_camera);
-      if (frame >= 3) out.push_back(users.size() == 1 ? users[0] : UserResult{});
-    }
-    return out;
+    std::vector<UserResult> users = stepped.Run(options, 12);  // all before the step
+    users.erase(users.begin(), users.begin() + 3);  // the skin tracker reports from frame 3
+    return users;
   };
   for (const UserResult& u : run(0.0)) {
     EXPECT_FALSE(u.ok);
