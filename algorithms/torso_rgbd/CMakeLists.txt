@@ -1,4 +1,5 @@
 posebench_add_estimator(torso_rgbd
+  arm_chain.cpp
   camera_rays.cpp
   primitives.cpp
   shoulder_filter.cpp

@@ -8,12 +8,18 @@
 
 #include "algorithms/common/anthropometry.h"
 #include "algorithms/common/rotation.h"
+#include "algorithms/torso_rgbd/arm_chain.h"
 
 namespace posebench::torso_rgbd {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 const Eigen::Vector3d kNaNPoint = Eigen::Vector3d::Constant(kNaN);
+// A hand blob farther from the shoulder than this times the arm's length (upper arm, forearm
+// and hand; the margin for depth noise and the shoulder's error) is not this arm's hand.
+constexpr double kHandReach = 1.15;
+// A blob whose ellipse comes this close to the image's edge, pixels, is cut by it.
+constexpr double kEdgePx = 2.0;
 
 bool Fail(std::string* error, const std::string& message) {
   if (error) *error = message;
@@ -102,6 +108,9 @@ bool Options::IsValid(std::string* error) const {
   if (!(arm_torso_exclusion >= 1.0) || !(arm_margin_h >= 0.0) || !(arm_radius_h > 0.0)) {
     return Fail(error, "need arm_torso_exclusion >= 1, arm_margin_h >= 0, arm_radius_h > 0");
   }
+  if (!(hand_to_wrist_h >= 0.0) || !(hand_depth_h >= 0.0) || !(forearm_tolerance >= 0.0)) {
+    return Fail(error, "need hand_to_wrist_h >= 0, hand_depth_h >= 0 and forearm_tolerance >= 0");
+  }
   if (!(max_turn_rate_dps > 0.0) || !(turn_margin_deg >= 0.0)) {
     return Fail(error, "max_turn_rate_dps must be > 0 and turn_margin_deg >= 0");
   }
@@ -153,6 +162,10 @@ std::vector<common::OptionField> Options::Fields() {
       {"arm_radius_h", "fraction of H", "arm ellipsoids' start: their radius", &arm_radius_h},
       {"arm_sample_px", "px", "arm points every this many pixels", &arm_sample_px},
       {"min_arm_points", "", "fewest points for an arm part's fit", &min_arm_points},
+      {"hand_to_wrist_h", "fraction of H", "the wrist lies this far back from the hand blob's centre", &hand_to_wrist_h},
+      {"hand_depth_h", "fraction of H", "a hand's skin lies this far in front of its axis", &hand_depth_h},
+      {"forearm_tolerance", "", "an elbow this fraction off the forearm's length from the wrist is moved",
+       &forearm_tolerance},
       {"max_turn_rate_dps", "deg/s", "a torso yaw changing faster than this (plus the margin) is refused", &max_turn_rate_dps},
       {"turn_margin_deg", "deg", "a torso yaw may always change by this much", &turn_margin_deg},
       {"max_missed_frames", "frames", "frames of predicted shoulders before a user is not reported", &max_missed_frames},
@@ -556,18 +569,30 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
 
   if (options_.arms) {
     // The user's hands among the skin tracker's blobs: classified hands that belong to this face.
+    common::Anthropometry body;
+    body.height_m = H;
+    const common::SegmentLengths lengths = body.Lengths();
     for (int side = 0; side < 2; ++side) {
       const common::BlobClass want = side == 0 ? common::BlobClass::kLeftHand : common::BlobClass::kRightHand;
-      std::optional<Eigen::Vector3d> hand_m;
+      const Eigen::Vector3d& shoulder = side == 0 ? left_m : right_m;
+      std::optional<SeenHand> hand;
       for (const skin_tracker::ClassifiedBlob& b : *blobs_) {
         if (b.blob_class != want || b.face_track_id != face_blob.track_id) continue;
         const int hx = static_cast<int>(std::lround(b.centre_px.x())), hy = static_cast<int>(std::lround(b.centre_px.y()));
         if (hx < 0 || hy < 0 || hx >= depth_m.cols || hy >= depth_m.rows) continue;
         const double z = MedianDepth(depth_m, hx, hy, 2, &depths_);
-        if (z > 0.0) hand_m = rays_.Point(hx, hy, z);
+        if (!(z > 0.0)) continue;
+        // A hand beyond the arm's reach of this shoulder is another's, or the other side's.
+        const Eigen::Vector3d p = rays_.Point(hx, hy, z);
+        if ((p - shoulder).norm() > kHandReach * (lengths.upper_arm_m + lengths.forearm_m + lengths.hand_m)) continue;
+        // The blob's ellipse (two standard deviations) reaching the image's edge.
+        const double sx = 2.0 * std::sqrt(std::max(0.0, b.shape_cov_px2(0, 0)));
+        const double sy = 2.0 * std::sqrt(std::max(0.0, b.shape_cov_px2(1, 1)));
+        const bool cut = b.mean_px.x() - sx < kEdgePx || b.mean_px.y() - sy < kEdgePx ||
+                         b.mean_px.x() + sx > depth_m.cols - 1 - kEdgePx || b.mean_px.y() + sy > depth_m.rows - 1 - kEdgePx;
+        hand = SeenHand{p, cut};
       }
-      FitArm(side, side == 0 ? left_m : right_m, up_m, H, hand_m, face_m, depth_m, silhouette, torso, T_world_camera,
-             out);
+      FitArm(side, shoulder, up_m, H, hand, face_m, depth_m, silhouette, torso, T_world_camera, out);
     }
   }
   out->ok = true;
@@ -735,7 +760,7 @@ bool TorsoTracker::CoastTorso(const User& user, const cv::Mat& depth_m, const Si
 }
 
 void TorsoTracker::FitArm(int side, const Eigen::Vector3d& shoulder_m, const Eigen::Vector3d& up_m, double H,
-                          const std::optional<Eigen::Vector3d>& hand_m, const Eigen::Vector3d& face_m,
+                          const std::optional<SeenHand>& hand, const Eigen::Vector3d& face_m,
                           const cv::Mat& depth_m, const Silhouette& silhouette, const Ellipsoid& torso,
                           const Eigen::Isometry3d& T_world_camera, UserResult* out) {
   common::Anthropometry body;
@@ -785,20 +810,37 @@ void TorsoTracker::FitArm(int side, const Eigen::Vector3d& shoulder_m, const Eig
   gather(shoulder_m, lengths.upper_arm_m + margin, nullptr);
   if (static_cast<int>(points_.size()) < options_.min_arm_points) return;
   Eigen::Vector3d toward = -up_m;
-  if (hand_m && (*hand_m - shoulder_m).norm() > 1e-6) toward = (*hand_m - shoulder_m).normalized();
+  if (hand && (hand->surface_m - shoulder_m).norm() > 1e-6) toward = (hand->surface_m - shoulder_m).normalized();
   Ellipsoid upper;
   const std::optional<Eigen::Vector3d> elbow = fit_part(shoulder_m, lengths.upper_arm_m, mean_direction(shoulder_m, toward), &upper);
   if (!elbow) return;
-  out->elbow_world_m[side] = T_world_camera * *elbow;
-
+  // The fit's far end is on the arm's near surface; the joint is a radius behind it.
+  const Eigen::Vector3d elbow_axis = BehindSurface(*elbow, radius);
+  out->elbow_world_m[side] = T_world_camera * elbow_axis;
+  if (hand) {
+    // The hand gives the wrist and bounds the elbow (arm_chain.h). A hand cut by the image's
+    // edge shows only its wrist's end, where its centre is.
+    ArmChainInput chain;
+    chain.shoulder_m = shoulder_m;
+    chain.elbow_fit_m = elbow_axis;
+    chain.wrist_m = WristBehindHand(BehindSurface(hand->surface_m, options_.hand_depth_h * H), elbow_axis,
+                                    hand->cut_by_edge ? 0.0 : options_.hand_to_wrist_h * H);
+    chain.down = -up_m;
+    chain.upper_arm_m = lengths.upper_arm_m;
+    chain.forearm_m = lengths.forearm_m;
+    chain.forearm_tolerance = options_.forearm_tolerance;
+    const ArmChain joints = ChainFromWrist(chain);
+    out->elbow_world_m[side] = T_world_camera * joints.elbow_m;
+    out->wrist_world_m[side] = T_world_camera * joints.wrist_m;
+    return;
+  }
+  // No hand: the forearm's ellipsoid, from the elbow on along the upper arm's points' way.
   gather(*elbow, lengths.forearm_m + margin, &upper);
   if (static_cast<int>(points_.size()) < options_.min_arm_points) return;
-  Eigen::Vector3d forearm_dir = (*elbow - shoulder_m).normalized();
-  if (hand_m && (*hand_m - *elbow).norm() > 1e-6) forearm_dir = (*hand_m - *elbow).normalized();
   Ellipsoid forearm;
   const std::optional<Eigen::Vector3d> wrist =
-      fit_part(*elbow, lengths.forearm_m, hand_m ? forearm_dir : mean_direction(*elbow, forearm_dir), &forearm);
-  if (wrist) out->wrist_world_m[side] = T_world_camera * *wrist;
+      fit_part(*elbow, lengths.forearm_m, mean_direction(*elbow, (*elbow - shoulder_m).normalized()), &forearm);
+  if (wrist) out->wrist_world_m[side] = T_world_camera * BehindSurface(*wrist, radius);
 }
 
 TorsoRgbdEstimator::TorsoRgbdEstimator(const Options& options) : DescribedEstimator(options) {}

@@ -17,9 +17,11 @@
 //     user's and connected to the chest in the image and in depth; an ellipsoid fitted to them
 //     by the ray pseudo-distance and the adaptive-step search, from the strong initial guess
 //     the shoulders and H give. Its forward axis gives the torso yaw relative to the camera.
-//  7. The arms ("towards arm tracking"): upper-arm and forearm ellipsoids fitted the same way
-//     to the user's points beyond each shoulder, outside the torso's ellipsoid, steered by the
-//     user's hand blob from the skin tracker; their far ends are the elbow and the wrist.
+//  7. The arms ("towards arm tracking"): an upper-arm ellipsoid fitted the same way to the
+//     user's points beyond each shoulder, outside the torso's ellipsoid, steered by the user's
+//     hand blob from the skin tracker; its far end is the elbow. With the hand blob seen, the
+//     wrist is behind the hand and the segment lengths bound the elbow (arm_chain.h); without
+//     it, a forearm ellipsoid from the elbow on gives the wrist.
 //
 // Output per user: a person with the face's track id, torso_yaw_rad, joints_world_m (the
 // shoulders, elbows and wrists it found; the other joints NaN: not given), head_px (the face
@@ -127,6 +129,18 @@ struct Options {
   double arm_radius_h = 0.025;
   int arm_sample_px = 3;
   int min_arm_points = 15;
+  /// The hand (arm_chain.h): the skin tracker's hand blob of this side (its centre_px: the
+  /// blob's, or with a bare forearm its far end's), within reach of the shoulder, gives the
+  /// wrist, hand_to_wrist_h of H back from the centre towards the elbow; one cut by the
+  /// image's edge shows only its wrist's end, and is the wrist. The skin it sees lies
+  /// hand_depth_h of H in front of the hand's axis (arm_radius_h: the arm's). An elbow whose
+  /// distance from that wrist differs from the forearm's length by more than
+  /// forearm_tolerance of it is moved to the nearest place where both lengths hold.
+  /// Measured on the six test cases (wrists' ADE, mean of the cases): the forearm's
+  /// ellipsoid alone 0.27 m, these defaults 0.08 m (see the note for the table).
+  double hand_to_wrist_h = 0.03;
+  double hand_depth_h = 0.012;
+  double forearm_tolerance = 0.35;
 
   /// Plausibility (not in the paper): a user's torso yaw may differ from the last one reported
   /// by at most turn_margin_deg plus max_turn_rate_dps times the time since; a larger change
@@ -286,8 +300,14 @@ class TorsoTracker {
   // Fits the torso alone from the user's last one (see Options::coast_s); false when too few
   // of the user's points lie inside it.
   bool CoastTorso(const User& user, const cv::Mat& depth_m, const Silhouette& silhouette, UserResult* out);
+  // A hand blob of the user's: its centre's surface point (camera frame, metres), and whether
+  // the blob reaches the image's edge (cut: its centre is not the hand's).
+  struct SeenHand {
+    Eigen::Vector3d surface_m = Eigen::Vector3d::Zero();
+    bool cut_by_edge = false;
+  };
   void FitArm(int side, const Eigen::Vector3d& shoulder_m, const Eigen::Vector3d& up_m, double height_m,
-              const std::optional<Eigen::Vector3d>& hand_m, const Eigen::Vector3d& face_m, const cv::Mat& depth_m,
+              const std::optional<SeenHand>& hand, const Eigen::Vector3d& face_m, const cv::Mat& depth_m,
               const Silhouette& silhouette,
               const Ellipsoid& torso, const Eigen::Isometry3d& T_world_camera, UserResult* out);
 
