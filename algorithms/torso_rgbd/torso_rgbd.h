@@ -136,9 +136,11 @@ struct Options {
   /// hand_depth_h of H in front of the hand's axis (arm_radius_h: the arm's). An elbow whose
   /// distance from that wrist differs from the forearm's length by more than
   /// forearm_tolerance of it is moved to the nearest place where both lengths hold.
-  /// Measured on the six test cases (wrists' ADE, mean of the cases): the forearm's
-  /// ellipsoid alone 0.27 m, these defaults 0.08 m (see the note for the table).
-  double hand_to_wrist_h = 0.03;
+  /// Measured on the six test cases (ADE, mean of the cases and sides): the forearm's
+  /// ellipsoid alone gave wrists 0.27 m and elbows 0.15 m. hand_to_wrist_h 0.03: wrists
+  /// 0.078, elbows 0.092; 0.045 (about 0.4 of the hand's length, the palm's centre): 0.071,
+  /// 0.092; 0.06: 0.073, 0.096. forearm_tolerance 0.25 instead of 0.35: the same.
+  double hand_to_wrist_h = 0.045;
   double hand_depth_h = 0.012;
   double forearm_tolerance = 0.35;
 
