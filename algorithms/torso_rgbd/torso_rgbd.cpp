@@ -20,6 +20,20 @@ const Eigen::Vector3d kNaNPoint = Eigen::Vector3d::Constant(kNaN);
 constexpr double kHandReach = 1.15;
 // A blob whose ellipse comes this close to the image's edge, pixels, is cut by it.
 constexpr double kEdgePx = 2.0;
+// A hand's centre this close to the user's silhouette, pixels, is on it (the skin tracker's
+// centre and the depth's edge may disagree by a pixel or two).
+constexpr int kHandOnMaskPx = 2;
+
+// Whether a pixel within r of (x, y) is set in the 8-bit mask.
+bool NearMask(const cv::Mat& mask, int x, int y, int r) {
+  for (int v = std::max(0, y - r); v <= std::min(mask.rows - 1, y + r); ++v) {
+    const auto* row = mask.ptr<std::uint8_t>(v);
+    for (int u = std::max(0, x - r); u <= std::min(mask.cols - 1, x + r); ++u) {
+      if (row[u]) return true;
+    }
+  }
+  return false;
+}
 
 bool Fail(std::string* error, const std::string& message) {
   if (error) *error = message;
@@ -206,6 +220,11 @@ TorsoTracker::TorsoTracker(const Options& options)
 const Silhouette& TorsoTracker::last_silhouette() const {
   static const Silhouette kNone;
   return last_silhouette_ ? *last_silhouette_ : kNone;
+}
+
+const std::vector<skin_tracker::ClassifiedBlob>& TorsoTracker::last_blobs() const {
+  static const std::vector<skin_tracker::ClassifiedBlob> kNone;
+  return blobs_ ? *blobs_ : kNone;
 }
 
 const ShoulderDetection& TorsoTracker::last_detection() const {
@@ -582,9 +601,15 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
         if (hx < 0 || hy < 0 || hx >= depth_m.cols || hy >= depth_m.rows) continue;
         const double z = MedianDepth(depth_m, hx, hy, 2, &depths_);
         if (!(z > 0.0)) continue;
-        // A hand beyond the arm's reach of this shoulder is another's, or the other side's.
+        // A hand off the user's silhouette, where the silhouette was searched, is another's (or
+        // a skin-coloured thing behind the user); below the window, nothing says.
+        if (silhouette.window.contains(cv::Point(hx, hy)) && !NearMask(silhouette.mask, hx, hy, kHandOnMaskPx)) continue;
+        // A hand beyond the arm's reach of this shoulder is another's, or the other side's; one
+        // on the torso's surface (inside its ellipsoid as scaled for the arms' points) is skin
+        // colour in the shirt: a hand before the chest stands in front of it.
         const Eigen::Vector3d p = rays_.Point(hx, hy, z);
         if ((p - shoulder).norm() > kHandReach * (lengths.upper_arm_m + lengths.forearm_m + lengths.hand_m)) continue;
+        if (torso.K(p) < options_.arm_torso_exclusion * options_.arm_torso_exclusion) continue;
         // The blob's ellipse (two standard deviations) reaching the image's edge.
         const double sx = 2.0 * std::sqrt(std::max(0.0, b.shape_cov_px2(0, 0)));
         const double sy = 2.0 * std::sqrt(std::max(0.0, b.shape_cov_px2(1, 1)));

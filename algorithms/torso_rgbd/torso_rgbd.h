@@ -269,6 +269,8 @@ class TorsoTracker {
   const ShoulderDetection& last_detection() const;
   /// The last torso fit's points, camera frame, metres.
   const std::vector<Eigen::Vector3d>& last_torso_points() const { return torso_points_; }
+  /// The skin tracker's blobs of the last frame (empty before the first).
+  const std::vector<skin_tracker::ClassifiedBlob>& last_blobs() const;
 
  private:
   struct User {

@@ -640,5 +640,86 @@ TEST(TorsoRgbdTest, AFaceWithoutDepthOrAtNoStandingHeightIsNoEstimateWithTheReas
   }
 }
 
+// ---------------------------------------------------------------------------------------------
+// Arms: the skin tracker's hand blobs give the wrists.
+
+// The scene's colour with skin-coloured rectangles painted on (colour only: the depth stays the
+// body's), each given in the body plane, metres.
+cv::Mat WithSkin(const synthetic::PersonScene& scene, cv::Mat bgr, const std::vector<synthetic::PlaneRect>& patches) {
+  for (const synthetic::PlaneRect& r : patches) {
+    const Eigen::Vector2d a = scene.PlanePixel(r.x0, r.y0), b = scene.PlanePixel(r.x1, r.y1);
+    cv::rectangle(bgr, cv::Point(static_cast<int>(std::lround(a.x())), static_cast<int>(std::lround(a.y()))),
+                  cv::Point(static_cast<int>(std::lround(b.x())), static_cast<int>(std::lround(b.y()))), kSkin, cv::FILLED);
+  }
+  return bgr;
+}
+
+// The last of 15 frames of one still image: its one user, and the skin tracker's blobs.
+struct StillRun {
+  UserResult user;
+  std::vector<skin_tracker::ClassifiedBlob> blobs;
+};
+StillRun RunStill(const synthetic::PersonScene& scene, const cv::Mat& bgr, const cv::Mat& depth,
+                  const Eigen::Isometry3d& T_world_camera) {
+  TorsoTracker tracker{SceneOptions()};
+  tracker.Reset(std::vector<cv::Mat>(5, Room()));
+  StillRun run;
+  for (int frame = 0; frame < 15; ++frame) {
+    const std::vector<UserResult>& users = tracker.Process(frame / 30.0, bgr, depth, scene.camera, T_world_camera);
+    run.user = users.size() == 1 ? users[0] : UserResult{};
+  }
+  run.blobs = tracker.last_blobs();
+  return run;
+}
+
+TEST(TorsoTrackerTest, TheWristsLieBehindTheHandBlobsAndSkinOnTheShirtIsNoHand) {
+  const synthetic::PersonScene scene;
+  const cv::Mat depth = scene.Depth();
+  const Eigen::Isometry3d T_world_camera = Camera(Room(), depth).T_world_camera;
+  // Hands at the foot of each arm's strip (x 0.19 to 0.24), 8 cm long: compact, so the skin
+  // tracker's centre is the blob's (a longer one would be a bare forearm's far end).
+  const double hand_y0 = 0.40, hand_y1 = 0.48;
+  const StillRun hands = RunStill(
+      scene, WithSkin(scene, Colour(scene, depth), {{-0.24, -0.19, hand_y0, hand_y1, 2.0}, {0.19, 0.24, hand_y0, hand_y1, 2.0}}),
+      depth, T_world_camera);
+  ASSERT_TRUE(hands.user.ok) << hands.user.detail;
+  int hand_blobs = 0;
+  for (const skin_tracker::ClassifiedBlob& b : hands.blobs) {
+    if (b.blob_class == common::BlobClass::kLeftHand || b.blob_class == common::BlobClass::kRightHand) ++hand_blobs;
+  }
+  ASSERT_EQ(hand_blobs, 2);
+  const Options defaults;
+  const double H = 1.68;  // the stature read off the face (TorsoRgbdTest above)
+  for (int side = 0; side < 2; ++side) {
+    // The user's left (0) is the image's right (x > 0). The wrist is hand_to_wrist_h of H up
+    // from the hand's centre (the elbow is above it, up the strip) and hand_depth_h of H behind
+    // the skin. 3 cm: the stature's 3 cm error, the elbow's lean and the pixel grid.
+    const double x = side == 0 ? 0.215 : -0.215;
+    const Eigen::Vector3d expected(x, 0.5 * (hand_y0 + hand_y1) - defaults.hand_to_wrist_h * H,
+                                   2.0 + defaults.hand_depth_h * H);
+    const Eigen::Vector3d wrist = T_world_camera.inverse() * hands.user.wrist_world_m[side];
+    EXPECT_LT((wrist - expected).norm(), 0.03) << side << ": " << wrist.transpose();
+    EXPECT_TRUE(hands.user.elbow_world_m[side].allFinite()) << side;
+  }
+
+  // A skin-coloured patch on the shirt, below the chest: the skin tracker calls it a hand of
+  // the user's, but it lies on the torso's surface, so no wrist is read off it.
+  const Eigen::Vector3d patch(-0.04, 0.06, 2.0);
+  const StillRun shirt = RunStill(
+      scene, WithSkin(scene, Colour(scene, depth), {{patch.x() - 0.04, patch.x() + 0.04, patch.y() - 0.04, patch.y() + 0.04, 2.0}}),
+      depth, T_world_camera);
+  ASSERT_TRUE(shirt.user.ok) << shirt.user.detail;
+  int patch_side = -1;
+  for (const skin_tracker::ClassifiedBlob& b : shirt.blobs) {
+    if ((b.centre_px - scene.Pixel(patch)).norm() > 3.0 || b.face_track_id != shirt.user.track_id) continue;
+    if (b.blob_class == common::BlobClass::kLeftHand) patch_side = 0;
+    if (b.blob_class == common::BlobClass::kRightHand) patch_side = 1;
+  }
+  ASSERT_GE(patch_side, 0) << "the patch is not one of the user's hands: the test would prove nothing";
+  const Eigen::Vector3d wrist = T_world_camera.inverse() * shirt.user.wrist_world_m[patch_side];
+  // Read off the patch, the wrist would lie within hand_to_wrist_h of H (7.6 cm) of it.
+  if (wrist.allFinite()) EXPECT_GT((wrist - patch).norm(), 0.1) << wrist.transpose();
+}
+
 }  // namespace
 }  // namespace posebench::torso_rgbd
