@@ -615,7 +615,7 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
         const double sy = 2.0 * std::sqrt(std::max(0.0, b.shape_cov_px2(1, 1)));
         const bool cut = b.mean_px.x() - sx < kEdgePx || b.mean_px.y() - sy < kEdgePx ||
                          b.mean_px.x() + sx > depth_m.cols - 1 - kEdgePx || b.mean_px.y() + sy > depth_m.rows - 1 - kEdgePx;
-        hand = SeenHand{p, cut};
+        hand = SeenHand{p, cut, b.merged};
       }
       FitArm(side, shoulder, up_m, H, hand, face_m, depth_m, silhouette, torso, T_world_camera, out);
     }
@@ -855,11 +855,17 @@ void TorsoTracker::FitArm(int side, const Eigen::Vector3d& shoulder_m, const Eig
     chain.forearm_m = lengths.forearm_m;
     chain.forearm_tolerance = options_.forearm_tolerance;
     const ArmChain joints = ChainFromWrist(chain);
-    out->elbow_world_m[side] = T_world_camera * joints.elbow_m;
-    out->wrist_world_m[side] = T_world_camera * joints.wrist_m;
-    return;
+    // A merged blob's centre (its track shares a skin component with another's: a hand at the
+    // face, hands together, a shirt's skin-coloured stripes) is not sure enough to move the
+    // fitted elbow: where the two disagree, the fit stands and the hand is not used.
+    if (!(hand->merged && joints.elbow_moved)) {
+      out->elbow_world_m[side] = T_world_camera * joints.elbow_m;
+      out->wrist_world_m[side] = T_world_camera * joints.wrist_m;
+      return;
+    }
   }
-  // No hand: the forearm's ellipsoid, from the elbow on along the upper arm's points' way.
+  // No hand (or one not used): the forearm's ellipsoid, from the elbow on along the upper
+  // arm's points' way.
   gather(*elbow, lengths.forearm_m + margin, &upper);
   if (static_cast<int>(points_.size()) < options_.min_arm_points) return;
   Ellipsoid forearm;

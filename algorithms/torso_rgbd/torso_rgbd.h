@@ -135,7 +135,9 @@ struct Options {
   /// image's edge shows only its wrist's end, and is the wrist. The skin it sees lies
   /// hand_depth_h of H in front of the hand's axis (arm_radius_h: the arm's). An elbow whose
   /// distance from that wrist differs from the forearm's length by more than
-  /// forearm_tolerance of it is moved to the nearest place where both lengths hold.
+  /// forearm_tolerance of it is moved to the nearest place where both lengths hold; a merged
+  /// hand blob's (one sharing its skin component with another track) does not move it, and the
+  /// forearm's ellipsoid gives that wrist instead.
   /// Measured on the six test cases (ADE, mean of the cases and sides): the forearm's
   /// ellipsoid alone gave wrists 0.27 m and elbows 0.15 m. hand_to_wrist_h 0.03: wrists
   /// 0.078, elbows 0.092; 0.045 (about 0.4 of the hand's length, the palm's centre): 0.071,
@@ -304,11 +306,13 @@ class TorsoTracker {
   // Fits the torso alone from the user's last one (see Options::coast_s); false when too few
   // of the user's points lie inside it.
   bool CoastTorso(const User& user, const cv::Mat& depth_m, const Silhouette& silhouette, UserResult* out);
-  // A hand blob of the user's: its centre's surface point (camera frame, metres), and whether
-  // the blob reaches the image's edge (cut: its centre is not the hand's).
+  // A hand blob of the user's: its centre's surface point (camera frame, metres), whether the
+  // blob reaches the image's edge (cut: its centre is not the hand's), and whether its track
+  // shares its skin component with another's (the skin tracker's `merged`).
   struct SeenHand {
     Eigen::Vector3d surface_m = Eigen::Vector3d::Zero();
     bool cut_by_edge = false;
+    bool merged = false;
   };
   void FitArm(int side, const Eigen::Vector3d& shoulder_m, const Eigen::Vector3d& up_m, double height_m,
               const std::optional<SeenHand>& hand, const Eigen::Vector3d& face_m, const cv::Mat& depth_m,

@@ -718,7 +718,9 @@ TEST(TorsoTrackerTest, TheWristsLieBehindTheHandBlobsAndSkinOnTheShirtIsNoHand) 
   ASSERT_GE(patch_side, 0) << "the patch is not one of the user's hands: the test would prove nothing";
   const Eigen::Vector3d wrist = T_world_camera.inverse() * shirt.user.wrist_world_m[patch_side];
   // Read off the patch, the wrist would lie within hand_to_wrist_h of H (7.6 cm) of it.
-  if (wrist.allFinite()) EXPECT_GT((wrist - patch).norm(), 0.1) << wrist.transpose();
+  if (wrist.allFinite()) {
+    EXPECT_GT((wrist - patch).norm(), 0.1) << wrist.transpose();
+  }
 }
 
 }  // namespace
