@@ -133,7 +133,7 @@ check:
     torso_rgbd/torso_yaw.max_error_deg: {max: 90}                        # [39 deg]
     torso_rgbd/joints.l_shoulder.ade_m: {max: 0.08}                      # [0.034 m]
     torso_rgbd/joints.r_shoulder.ade_m: {max: 0.08}                      # [0.036 m]
-    torso_rgbd/joints.ade_m: {max: 0.35}                                 # [0.065 m; elbows 0.05-0.07, wrists 0.09-0.11; the bar 0.24]
+    torso_rgbd/joints.ade_m: {max: 0.35}                                 # [0.080 m; elbows 0.06-0.10, wrists 0.10-0.16; the bar 0.18]
     torso_rgbd/tracking.mota_percent: {min: 40}                          # [94.8 %]
     torso_rgbd/tracking.identity_switches: {max: 5}                      # [0]
     ci_torso_rgbd_two_users/torso_rgbd/torso_yaw.dp_percent: {min: 50}   # [67.5 %: the man walks in side on]
