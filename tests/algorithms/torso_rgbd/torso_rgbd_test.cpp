@@ -643,11 +643,11 @@ TEST(TorsoRgbdTest, AFaceWithoutDepthOrAtNoStandingHeightIsNoEstimateWithTheReas
 // ---------------------------------------------------------------------------------------------
 // Arms: the skin tracker's hand blobs give the wrists.
 
-// The scene's colour with skin-coloured rectangles painted on (colour only: the depth stays the
-// body's), each given in the body plane, metres.
+// The scene's colour with skin-coloured rectangles painted on (colour only: the depth is the
+// scene's), each a rectangle facing the camera at its z, metres.
 cv::Mat WithSkin(const synthetic::PersonScene& scene, cv::Mat bgr, const std::vector<synthetic::PlaneRect>& patches) {
   for (const synthetic::PlaneRect& r : patches) {
-    const Eigen::Vector2d a = scene.PlanePixel(r.x0, r.y0), b = scene.PlanePixel(r.x1, r.y1);
+    const Eigen::Vector2d a = scene.Pixel({r.x0, r.y0, r.z_m}), b = scene.Pixel({r.x1, r.y1, r.z_m});
     cv::rectangle(bgr, cv::Point(static_cast<int>(std::lround(a.x())), static_cast<int>(std::lround(a.y()))),
                   cv::Point(static_cast<int>(std::lround(b.x())), static_cast<int>(std::lround(b.y()))), kSkin, cv::FILLED);
   }
@@ -720,6 +720,32 @@ TEST(TorsoTrackerTest, TheWristsLieBehindTheHandBlobsAndSkinOnTheShirtIsNoHand) 
   // Read off the patch, the wrist would lie within hand_to_wrist_h of H (7.6 cm) of it.
   if (wrist.allFinite()) {
     EXPECT_GT((wrist - patch).norm(), 0.1) << wrist.transpose();
+  }
+}
+
+TEST(TorsoTrackerTest, AHandBlobOffTheUsersSilhouetteIsNotTheirs) {
+  // A skin-coloured thing beside the user (another's hand), within the arm's reach of the
+  // user's left shoulder and clear of the torso, but 10 cm behind the body and 6 cm clear of
+  // the arm in the image: not on the user's silhouette.
+  synthetic::PersonScene scene;
+  const synthetic::PlaneRect other{0.30, 0.36, 0.36, 0.44, 2.1};
+  scene.rects.push_back(other);
+  const cv::Mat depth = scene.Depth();
+  const Eigen::Isometry3d T_world_camera = Camera(Room(), depth).T_world_camera;
+  const StillRun run = RunStill(scene, WithSkin(scene, Colour(scene, depth), {other}), depth, T_world_camera);
+  ASSERT_TRUE(run.user.ok) << run.user.detail;
+  const Eigen::Vector3d other_m(0.5 * (other.x0 + other.x1), 0.5 * (other.y0 + other.y1), other.z_m);
+  int side = -1;
+  for (const skin_tracker::ClassifiedBlob& b : run.blobs) {
+    if ((b.centre_px - scene.Pixel(other_m)).norm() > 3.0 || b.face_track_id != run.user.track_id) continue;
+    if (b.blob_class == common::BlobClass::kLeftHand) side = 0;
+    if (b.blob_class == common::BlobClass::kRightHand) side = 1;
+  }
+  ASSERT_GE(side, 0) << "the blob is not one of the user's hands: the test would prove nothing";
+  const Eigen::Vector3d wrist = T_world_camera.inverse() * run.user.wrist_world_m[side];
+  // Taken for the user's, the wrist would lie within hand_to_wrist_h of H (7.6 cm) of it.
+  if (wrist.allFinite()) {
+    EXPECT_GT((wrist - other_m).norm(), 0.1) << wrist.transpose();
   }
 }
 
