@@ -672,6 +672,25 @@ StillRun RunStill(const synthetic::PersonScene& scene, const cv::Mat& bgr, const
   return run;
 }
 
+// A skin patch centred at patch_m (camera frame) that the skin tracker called one of the user's
+// hands: no wrist may be read off it. Taken for the user's hand, the wrist would lie within
+// hand_to_wrist_h of H (7.6 cm) of it; 10 cm says it was not.
+void ExpectNoWristAt(const synthetic::PersonScene& scene, const StillRun& run, const Eigen::Vector3d& patch_m,
+                     const Eigen::Isometry3d& T_world_camera) {
+  ASSERT_TRUE(run.user.ok) << run.user.detail;
+  int side = -1;
+  for (const skin_tracker::ClassifiedBlob& b : run.blobs) {
+    if ((b.centre_px - scene.Pixel(patch_m)).norm() > 3.0 || b.face_track_id != run.user.track_id) continue;
+    if (b.blob_class == common::BlobClass::kLeftHand) side = 0;
+    if (b.blob_class == common::BlobClass::kRightHand) side = 1;
+  }
+  ASSERT_GE(side, 0) << "the patch is not one of the user's hands: the test would prove nothing";
+  const Eigen::Vector3d wrist = T_world_camera.inverse() * run.user.wrist_world_m[side];
+  if (wrist.allFinite()) {
+    EXPECT_GT((wrist - patch_m).norm(), 0.1) << wrist.transpose();
+  }
+}
+
 TEST(TorsoTrackerTest, TheWristsLieBehindTheHandBlobsAndSkinOnTheShirtIsNoHand) {
   const synthetic::PersonScene scene;
   const cv::Mat depth = scene.Depth();
@@ -708,19 +727,7 @@ TEST(TorsoTrackerTest, TheWristsLieBehindTheHandBlobsAndSkinOnTheShirtIsNoHand) 
   const StillRun shirt = RunStill(
       scene, WithSkin(scene, Colour(scene, depth), {{patch.x() - 0.04, patch.x() + 0.04, patch.y() - 0.04, patch.y() + 0.04, 2.0}}),
       depth, T_world_camera);
-  ASSERT_TRUE(shirt.user.ok) << shirt.user.detail;
-  int patch_side = -1;
-  for (const skin_tracker::ClassifiedBlob& b : shirt.blobs) {
-    if ((b.centre_px - scene.Pixel(patch)).norm() > 3.0 || b.face_track_id != shirt.user.track_id) continue;
-    if (b.blob_class == common::BlobClass::kLeftHand) patch_side = 0;
-    if (b.blob_class == common::BlobClass::kRightHand) patch_side = 1;
-  }
-  ASSERT_GE(patch_side, 0) << "the patch is not one of the user's hands: the test would prove nothing";
-  const Eigen::Vector3d wrist = T_world_camera.inverse() * shirt.user.wrist_world_m[patch_side];
-  // Read off the patch, the wrist would lie within hand_to_wrist_h of H (7.6 cm) of it.
-  if (wrist.allFinite()) {
-    EXPECT_GT((wrist - patch).norm(), 0.1) << wrist.transpose();
-  }
+  ExpectNoWristAt(scene, shirt, patch, T_world_camera);
 }
 
 TEST(TorsoTrackerTest, AHandBlobOffTheUsersSilhouetteIsNotTheirs) {
@@ -733,20 +740,8 @@ TEST(TorsoTrackerTest, AHandBlobOffTheUsersSilhouetteIsNotTheirs) {
   const cv::Mat depth = scene.Depth();
   const Eigen::Isometry3d T_world_camera = Camera(Room(), depth).T_world_camera;
   const StillRun run = RunStill(scene, WithSkin(scene, Colour(scene, depth), {other}), depth, T_world_camera);
-  ASSERT_TRUE(run.user.ok) << run.user.detail;
   const Eigen::Vector3d other_m(0.5 * (other.x0 + other.x1), 0.5 * (other.y0 + other.y1), other.z_m);
-  int side = -1;
-  for (const skin_tracker::ClassifiedBlob& b : run.blobs) {
-    if ((b.centre_px - scene.Pixel(other_m)).norm() > 3.0 || b.face_track_id != run.user.track_id) continue;
-    if (b.blob_class == common::BlobClass::kLeftHand) side = 0;
-    if (b.blob_class == common::BlobClass::kRightHand) side = 1;
-  }
-  ASSERT_GE(side, 0) << "the blob is not one of the user's hands: the test would prove nothing";
-  const Eigen::Vector3d wrist = T_world_camera.inverse() * run.user.wrist_world_m[side];
-  // Taken for the user's, the wrist would lie within hand_to_wrist_h of H (7.6 cm) of it.
-  if (wrist.allFinite()) {
-    EXPECT_GT((wrist - other_m).norm(), 0.1) << wrist.transpose();
-  }
+  ExpectNoWristAt(scene, run, other_m, T_world_camera);
 }
 
 }  // namespace
