@@ -588,6 +588,7 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
 
   if (options_.arms) {
     // The user's hands among the skin tracker's blobs: classified hands that belong to this face.
+    // The segment lengths serve both arms.
     common::Anthropometry body;
     body.height_m = H;
     const common::SegmentLengths lengths = body.Lengths();
@@ -617,7 +618,7 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
                          b.mean_px.x() + sx > depth_m.cols - 1 - kEdgePx || b.mean_px.y() + sy > depth_m.rows - 1 - kEdgePx;
         hand = SeenHand{p, cut, b.merged};
       }
-      FitArm(side, shoulder, up_m, H, hand, face_m, depth_m, silhouette, torso, T_world_camera, out);
+      FitArm(side, shoulder, up_m, H, lengths, hand, face_m, depth_m, silhouette, torso, T_world_camera, out);
     }
   }
   out->ok = true;
@@ -785,12 +786,9 @@ bool TorsoTracker::CoastTorso(const User& user, const cv::Mat& depth_m, const Si
 }
 
 void TorsoTracker::FitArm(int side, const Eigen::Vector3d& shoulder_m, const Eigen::Vector3d& up_m, double H,
-                          const std::optional<SeenHand>& hand, const Eigen::Vector3d& face_m,
-                          const cv::Mat& depth_m, const Silhouette& silhouette, const Ellipsoid& torso,
-                          const Eigen::Isometry3d& T_world_camera, UserResult* out) {
-  common::Anthropometry body;
-  body.height_m = H;
-  const common::SegmentLengths lengths = body.Lengths();
+                          const common::SegmentLengths& lengths, const std::optional<SeenHand>& hand,
+                          const Eigen::Vector3d& face_m, const cv::Mat& depth_m, const Silhouette& silhouette,
+                          const Ellipsoid& torso, const Eigen::Isometry3d& T_world_camera, UserResult* out) {
   const double margin = options_.arm_margin_h * H, radius = options_.arm_radius_h * H;
   const double exclusion2 = options_.arm_torso_exclusion * options_.arm_torso_exclusion;
   // The head: a sphere about the face, pushed back from it by a head radius.

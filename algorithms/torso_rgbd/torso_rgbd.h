@@ -41,6 +41,7 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "algorithms/common/anthropometry.h"
 #include "algorithms/common/estimator.h"
 #include "algorithms/skin_tracker/skin_tracker.h"
 #include "algorithms/torso_rgbd/camera_rays.h"
@@ -314,8 +315,9 @@ class TorsoTracker {
     bool cut_by_edge = false;
     bool merged = false;
   };
+  // lengths: the user's segment lengths (the anthropometric table at height_m).
   void FitArm(int side, const Eigen::Vector3d& shoulder_m, const Eigen::Vector3d& up_m, double height_m,
-              const std::optional<SeenHand>& hand, const Eigen::Vector3d& face_m, const cv::Mat& depth_m,
+              const common::SegmentLengths& lengths, const std::optional<SeenHand>& hand, const Eigen::Vector3d& face_m, const cv::Mat& depth_m,
               const Silhouette& silhouette,
               const Ellipsoid& torso, const Eigen::Isometry3d& T_world_camera, UserResult* out);
 
