@@ -73,6 +73,7 @@ constexpr LineKey kFrameKeys[] = {
     {"reason", std::nullopt},
     {"people", std::nullopt},
     {"blobs", Output::kBlobs},
+    {"track_failures", std::nullopt},
 };
 constexpr LineKey kPersonKeys[] = {
     {"track_id", std::nullopt},
@@ -106,20 +107,20 @@ std::string KeyList(std::initializer_list<std::pair<const LineKey*, const LineKe
 // A reason as the protocol writes it: a failure's name ("no person found"), optionally with
 // this frame's detail in parentheses ("no person found (3 objects)"); any other text is
 // Failure::kOther with the whole text as its detail.
-void ReadFailure(const std::string& text, common::Estimate* out) {
+void ReadFailure(const std::string& text, common::Failure* failure, std::string* detail) {
   for (const common::Failure f : common::kAllFailures) {
     const std::string name = common::FailureName(f);
     const bool bare = text == name;
     const bool with_detail = text.size() > name.size() + 3 && text.compare(0, name.size() + 2, name + " (") == 0 &&
                              text.back() == ')';
     if (bare || with_detail) {
-      out->failure = f;
-      out->failure_detail = bare ? "" : text.substr(name.size() + 2, text.size() - name.size() - 3);
+      *failure = f;
+      *detail = bare ? "" : text.substr(name.size() + 2, text.size() - name.size() - 3);
       return;
     }
   }
-  out->failure = common::Failure::kOther;
-  out->failure_detail = text;
+  *failure = common::Failure::kOther;
+  *detail = text;
 }
 
 bool Deg(const json& value, const std::string& key, double* rad, std::string* error) {
@@ -197,6 +198,22 @@ bool BlobFromJson(const json& value, const std::string& key, common::TrackedBlob
     return JsonFail(JsonKey(key, "colour_class"), "no colour_class (only object blobs have one)", value["colour_class"],
                     error);
   }
+  return true;
+}
+
+// One of a line's track_failures: {"track_id": 3, "camera": 0, "reason": "no person found"}.
+bool TrackFailureFromJson(const json& value, const std::string& key, common::TrackFailure* out, std::string* error) {
+  if (!sim::JsonCheckObject(value, key, {"track_id", "camera", "reason"}, {"track_id", "reason"}, error) ||
+      !JsonInt(value["track_id"], JsonKey(key, "track_id"), &out->track_id, error)) {
+    return false;
+  }
+  if (value.contains("camera")) {
+    if (!JsonInt(value["camera"], JsonKey(key, "camera"), &out->camera_index, error)) return false;
+    if (out->camera_index < 0) return JsonFail(JsonKey(key, "camera"), "a camera index >= 0", value["camera"], error);
+  }
+  std::string reason;
+  if (!JsonString(value["reason"], JsonKey(key, "reason"), &reason, error)) return false;
+  ReadFailure(reason, &out->failure, &out->detail);
   return true;
 }
 
@@ -368,6 +385,22 @@ bool EstimateToJson(int frame, const common::Estimate& e, common::Outputs output
   line["valid"] = e.valid;
   if (!e.valid && (e.failure != common::Failure::kUnspecified || !e.failure_detail.empty())) {
     line["reason"] = common::FailureText(e.failure, e.failure_detail);
+  }
+  if (!e.track_failures.empty()) {
+    ordered_json tracks = ordered_json::array();
+    for (const common::TrackFailure& t : e.track_failures) {
+      if (t.camera_index < 0) {
+        *error = at + "track_failures: track " + std::to_string(t.track_id) + " has camera index " +
+                 std::to_string(t.camera_index) + " (need >= 0)";
+        return false;
+      }
+      ordered_json track;
+      track["track_id"] = t.track_id;
+      track["camera"] = t.camera_index;
+      track["reason"] = common::FailureText(t.failure, t.detail);
+      tracks.push_back(std::move(track));
+    }
+    line["track_failures"] = std::move(tracks);
   }
   // One untracked person at the top level, as a single-person method writes it; else a list.
   const bool single = e.people.size() == 1 && e.people.front().track_id == 0;
@@ -567,7 +600,17 @@ bool EstimateFromJson(const json& line, common::Outputs outputs, int* frame, com
   if (line.contains("reason")) {
     std::string reason;
     if (!JsonString(line["reason"], "reason", &reason, error)) return false;
-    ReadFailure(reason, out);
+    ReadFailure(reason, &out->failure, &out->failure_detail);
+  }
+  if (line.contains("track_failures")) {
+    const json& tracks = line["track_failures"];
+    if (!tracks.is_array()) return JsonFail("track_failures", "an array of track failures", tracks, error);
+    out->track_failures.resize(tracks.size());
+    for (std::size_t i = 0; i < tracks.size(); ++i) {
+      if (!TrackFailureFromJson(tracks[i], JsonIndexKey("track_failures", i), &out->track_failures[i], error)) {
+        return false;
+      }
+    }
   }
   bool top_level_person = false;
   for (const LineKey& k : kPersonKeys) top_level_person = top_level_person || line.contains(k.name);

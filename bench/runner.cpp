@@ -314,7 +314,12 @@ json ResultsJson(const std::string& suite, const SequenceRunResult& sequence,
   const SequenceScorer& s = *estimator.scorer;
   json failures = json::object();
   for (const auto& [reason, count] : s.Failures()) failures[reason] = count;
-  doc["summary"] = {{"counts", s.CountsJson()}, {"failures", failures}, {"figures", FiguresToJson(s.Summary())}};
+  json track_failures = json::object();
+  for (const auto& [reason, count] : s.TrackFailures()) track_failures[reason] = count;
+  doc["summary"] = {{"counts", s.CountsJson()},
+                    {"failures", failures},
+                    {"track_failures", track_failures},
+                    {"figures", FiguresToJson(s.Summary())}};
   if (with_frames) doc["frames"] = s.FramesJson();
   return doc;
 }

@@ -147,6 +147,11 @@ bool SequenceScorer::Add(int frame_index, const std::optional<common::Estimate>&
         return bad_camera(b.camera_index, "blob track " + std::to_string(b.track_id));
       }
     }
+    for (const common::TrackFailure& t : estimate->track_failures) {
+      if (t.camera_index < 0 || t.camera_index >= num_cameras) {
+        return bad_camera(t.camera_index, "failed track " + std::to_string(t.track_id));
+      }
+    }
   }
   Frame f;
   f.index = frame_index;
@@ -156,6 +161,7 @@ bool SequenceScorer::Add(int frame_index, const std::optional<common::Estimate>&
     f.failure = estimate ? estimate->failure : common::Failure::kNoEstimate;
     f.reason = estimate ? common::FailureText(*estimate) : common::FailureName(f.failure);
   }
+  if (estimate) f.track_failures = estimate->track_failures;
   f.people.resize(people.size());
   metrics::PeopleFrame match;
   std::vector<int> present_index;  // into people, per row of the matching
@@ -303,6 +309,17 @@ std::map<std::string, int> SequenceScorer::Failures() const {
     // Counted by the failure's kind; its detail differs from frame to frame.
     const std::string name = common::FailureName(f.failure);
     ++out[f.people_present > 0 ? name : name + " (person not in view)"];
+  }
+  return out;
+}
+
+std::map<std::string, int> SequenceScorer::TrackFailures() const {
+  std::map<std::string, int> out;
+  for (const Frame& f : frames_) {
+    for (const common::TrackFailure& t : f.track_failures) {
+      const std::string name = common::FailureName(t.failure);
+      ++out[f.people_present > 0 ? name : name + " (person not in view)"];
+    }
   }
   return out;
 }
@@ -612,6 +629,13 @@ nlohmann::json SequenceScorer::FrameJson(int index) const {
     if (key != "present") j[key] = value;
   }
   if (!f.valid) j["reason"] = f.reason;
+  if (!f.track_failures.empty()) {
+    json tracks = json::array();
+    for (const common::TrackFailure& t : f.track_failures) {
+      tracks.push_back({{"track_id", t.track_id}, {"camera", t.camera_index}, {"reason", common::FailureText(t.failure, t.detail)}});
+    }
+    j["track_failures"] = std::move(tracks);
+  }
   if (f.people.size() > 1) {
     json others = json::array();
     for (std::size_t i = 1; i < f.people.size(); ++i) {

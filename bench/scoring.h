@@ -130,6 +130,10 @@ class SequenceScorer {
   /// Why frames had no valid estimate: FailureName (with " (person not in view)" for frames
   /// without anyone present) -> count, names sorted.
   std::map<std::string, int> Failures() const;
+  /// The tracks estimators could not estimate (common::Estimate::track_failures), over every
+  /// frame, valid or not: FailureName (the same suffix for frames without anyone present) ->
+  /// count, names sorted.
+  std::map<std::string, int> TrackFailures() const;
   /// Counts: frames, frames with anyone present, with a valid estimate, people present and
   /// matched, false detections.
   nlohmann::json CountsJson() const;
@@ -182,6 +186,7 @@ class SequenceScorer {
     bool valid = false;
     common::Failure failure = common::Failure::kUnspecified;  ///< when not valid
     std::string reason;  ///< when not valid: FailureText, for the frame's record
+    std::vector<common::TrackFailure> track_failures;  ///< the estimate's
     std::vector<Unit> people;  ///< one per true person, scenario order
     int people_present = 0;
     int false_positives = 0;   ///< estimated people matched to nobody

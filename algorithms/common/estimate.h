@@ -144,6 +144,15 @@ struct PersonEstimate {
 /// Whether `name` can name an extra figure: lower_snake_case ([a-z][a-z0-9_]*).
 bool IsExtraName(const std::string& name);
 
+/// A person the method follows (one of its tracks) that it could not estimate this frame,
+/// and why: a tracked face whose user shows no shoulders while another user is estimated.
+struct TrackFailure {
+  int camera_index = 0;
+  int track_id = 0;
+  Failure failure = Failure::kUnspecified;
+  std::string detail;  ///< this frame's particulars, as Estimate::failure_detail
+};
+
 struct Estimate {
   /// False when the method failed this frame; failure says why (Fail sets both). A valid
   /// estimate may hold no people: the method looked and saw nobody. Fields may still be set
@@ -165,6 +174,11 @@ struct Estimate {
   std::vector<PersonEstimate> people;
   /// Paper 002's skin blobs, of every person (a blob belongs to an image, not a person).
   std::vector<TrackedBlob> blobs;
+  /// The tracks the method followed but could not estimate this frame, each with why, valid
+  /// frame or not: results count them by kind beside the frames' failures, so that a user
+  /// lost among others who are estimated is counted too. A method that follows no tracks
+  /// leaves it empty.
+  std::vector<TrackFailure> track_failures;
 
   /// Appends a person seen in camera `camera_index` and returns it (valid until the next
   /// AddPerson).

@@ -905,6 +905,7 @@ common::Estimate TorsoRgbdEstimator::Process(const common::Observation& observat
     for (const UserResult& u : users) {
       if (!u.ok) {
         if (!first_failure) first_failure = &u;
+        estimate.track_failures.push_back({static_cast<int>(k), u.track_id, u.failure, u.detail});
         continue;
       }
       common::PersonEstimate& person = estimate.AddPerson(static_cast<int>(k), u.track_id);

@@ -181,6 +181,51 @@ TEST(EstimateJsonTest, AReasonIsAFailureKindWithItsDetailOrOther) {
   EXPECT_EQ(common::FailureText(silent), "no reason given");
 }
 
+// A track the method could not estimate keeps its id, camera and reason through a file, on a
+// valid line (another person was estimated) as on an invalid one.
+TEST(EstimateJsonTest, TrackFailuresRoundTripWithTheirReasons) {
+  const auto outputs = static_cast<common::Outputs>(Output::kTorsoYaw);
+  common::Estimate e;
+  e.valid = true;
+  e.AddPerson(0, 4).torso_yaw_rad = 0.25;
+  e.track_failures.push_back({1, 7, common::Failure::kNoPersonFound, "no shoulder pair among 3 candidates"});
+  e.track_failures.push_back({0, 9, common::Failure::kImplausible, ""});
+  nlohmann::ordered_json line;
+  std::string error;
+  ASSERT_TRUE(EstimateToJson(5, e, outputs, &line, &error)) << error;
+  EXPECT_EQ(line["track_failures"].dump(),
+            R"j([{"track_id":7,"camera":1,"reason":"no person found (no shoulder pair among 3 candidates)"},)j"
+            R"j({"track_id":9,"camera":0,"reason":"implausible"}])j");
+  int frame = -1;
+  common::Estimate back;
+  ASSERT_TRUE(EstimateFromJson(nlohmann::json::parse(line.dump()), outputs, &frame, &back, &error)) << error;
+  EXPECT_EQ(frame, 5);
+  ASSERT_EQ(back.track_failures.size(), 2u);
+  EXPECT_EQ(back.track_failures[0].track_id, 7);
+  EXPECT_EQ(back.track_failures[0].camera_index, 1);
+  EXPECT_EQ(back.track_failures[0].failure, common::Failure::kNoPersonFound);
+  EXPECT_EQ(back.track_failures[0].detail, "no shoulder pair among 3 candidates");
+  EXPECT_EQ(back.track_failures[1].failure, common::Failure::kImplausible);
+  EXPECT_EQ(back.track_failures[1].detail, "");
+  ASSERT_EQ(back.people.size(), 1u);
+  EXPECT_EQ(back.people[0].track_id, 4);
+  // Camera defaults to 0; another method's words are "other"; a line without any has none.
+  ASSERT_TRUE(EstimateFromJson(
+      nlohmann::json::parse(R"({"frame":0,"valid":false,"track_failures":[{"track_id":2,"reason":"lost it"}]})"),
+      outputs, &frame, &back, &error))
+      << error;
+  ASSERT_EQ(back.track_failures.size(), 1u);
+  EXPECT_EQ(back.track_failures[0].camera_index, 0);
+  EXPECT_EQ(back.track_failures[0].failure, common::Failure::kOther);
+  EXPECT_EQ(back.track_failures[0].detail, "lost it");
+  ASSERT_TRUE(EstimateFromJson(nlohmann::json::parse(R"({"frame":1})"), outputs, &frame, &back, &error)) << error;
+  EXPECT_TRUE(back.track_failures.empty());
+  common::Estimate bad = e;
+  bad.track_failures[0].camera_index = -1;
+  EXPECT_FALSE(EstimateToJson(5, bad, outputs, &line, &error));
+  EXPECT_NE(error.find("track_failures: track 7 has camera index -1"), std::string::npos) << error;
+}
+
 TEST(EstimateJsonTest, MinimalLinesAndDefaults) {
   const testing::TempDir dir;
   std::ofstream(dir / "est.jsonl")
@@ -316,6 +361,15 @@ TEST(EstimateJsonTest, MalformedFilesNameFileLineAndKey) {
       {nullptr,
        {R"({"frame":0,"blobs":[{"track_id":1,"centre_px":[0,0],"class":"face","colour":1}]})"},
        "2: blobs[0].colour: unknown key"},
+      {nullptr, {R"({"frame":0,"track_failures":{"track_id":1}})"}, "2: track_failures: expected an array of track failures"},
+      {nullptr, {R"({"frame":0,"track_failures":[{"reason":"no person found"}]})"}, "2: track_failures[0].track_id: missing"},
+      {nullptr, {R"({"frame":0,"track_failures":[{"track_id":1}]})"}, "2: track_failures[0].reason: missing"},
+      {nullptr,
+       {R"({"frame":0,"track_failures":[{"track_id":1,"reason":"lost","camera":-1}]})"},
+       "2: track_failures[0].camera: expected a camera index >= 0, got -1"},
+      {nullptr,
+       {R"({"frame":0,"track_failures":[{"track_id":1,"reason":"lost","why":2}]})"},
+       "2: track_failures[0].why: unknown key"},
       {nullptr, {R"({"frame":0,)"}, "2: not valid JSON: "},
       {nullptr, {R"([1,2])"}, "2: line: expected an object, got [1,2]"},
       {R"({"schema":"posebench.estimates/2","estimator":"m","outputs":["torso_yaw"]})",

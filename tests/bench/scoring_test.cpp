@@ -150,6 +150,38 @@ TEST(ScoringTest, LyingFramesAreNotScoredForYawAndFailuresGroupByKind) {
   EXPECT_EQ(s.FramesJson()[3]["reason"], "no person found (5 objects; largest: 90 points)");
   EXPECT_EQ(s.FramesJson()[4]["reason"], "no reason given");
   EXPECT_FALSE(s.FramesJson()[0].contains("reason"));
+  EXPECT_TRUE(s.TrackFailures().empty());
+}
+
+// A user the method follows but cannot estimate while another is estimated leaves the frame
+// valid: the track's failure is counted apart, by kind, and the frame keeps its details.
+TEST(ScoringTest, TrackFailuresAreCountedByKindOnValidAndFailedFrames) {
+  SequenceScorer s(static_cast<common::Outputs>(Output::kTorsoYaw));
+  common::Estimate one_lost = Yaw(0.0);
+  one_lost.track_failures.push_back({0, 7, common::Failure::kNoPersonFound, "no shoulder pair among 3 candidates"});
+  Add(&s, 0, one_lost, Truth(0.0, 0, 0));
+  common::Estimate both_lost;
+  both_lost.Fail(common::Failure::kNoPersonFound, "face 7: no shoulder pair");
+  both_lost.track_failures.push_back({0, 7, common::Failure::kNoPersonFound, "no shoulder pair"});
+  both_lost.track_failures.push_back({0, 8, common::Failure::kTooFewPoints, "12 torso points"});
+  Add(&s, 1, both_lost, Truth(0.0, 0, 0));
+  common::Estimate nobody_there;
+  nobody_there.Fail(common::Failure::kImplausible);
+  nobody_there.track_failures.push_back({0, 9, common::Failure::kImplausible, ""});
+  Add(&s, 2, nobody_there, Truth(0.0, 0, 0, /*present=*/false));
+  Add(&s, 3, Yaw(0.0), Truth(0.0, 0, 0));
+  const auto tracks = s.TrackFailures();
+  ASSERT_EQ(tracks.size(), 3u);
+  EXPECT_EQ(tracks.at("no person found"), 2);
+  EXPECT_EQ(tracks.at("too few points"), 1);
+  EXPECT_EQ(tracks.at("implausible (person not in view)"), 1);
+  EXPECT_EQ(s.Failures().at("no person found"), 1);  // frame 1 only: frame 0 is valid
+  const auto frames = s.FramesJson();
+  EXPECT_TRUE(frames[0]["valid"].get<bool>());
+  EXPECT_EQ(frames[0]["track_failures"].dump(),
+            R"j([{"camera":0,"reason":"no person found (no shoulder pair among 3 candidates)","track_id":7}])j");
+  EXPECT_EQ(frames[1]["track_failures"].size(), 2u);
+  EXPECT_FALSE(frames[3].contains("track_failures"));
 }
 
 }  // namespace

@@ -345,6 +345,7 @@ TEST(TorsoRgbdTest, AUserFacingTheCameraHasTheirShouldersWhereTheyAreAndNoYaw) {
     ASSERT_TRUE(e.valid) << frame << ": " << common::FailureText(e);
     ++valid;
     ASSERT_EQ(e.people.size(), 1u);
+    EXPECT_TRUE(e.track_failures.empty()) << frame;
     const common::PersonEstimate& p = e.people[0];
     EXPECT_EQ(p.camera_index, 0);
     ASSERT_TRUE(p.head_px.has_value());
@@ -595,6 +596,12 @@ TEST(TorsoRgbdTest, TooFewTorsoPointsIsNoEstimateWithTheReason) {
   EXPECT_FALSE(e.valid);
   EXPECT_EQ(e.failure, common::Failure::kTooFewPoints) << common::FailureText(e);
   EXPECT_NE(e.failure_detail.find("min_torso_points"), std::string::npos) << e.failure_detail;
+  // The user's track is listed with the same failure (the frame's detail names its face).
+  ASSERT_EQ(e.track_failures.size(), 1u);
+  const common::TrackFailure& t = e.track_failures[0];
+  EXPECT_EQ(t.camera_index, 0);
+  EXPECT_EQ(t.failure, common::Failure::kTooFewPoints);
+  EXPECT_EQ(e.failure_detail, "face " + std::to_string(t.track_id) + ": " + t.detail);
 }
 
 TEST(TorsoRgbdTest, AFaceWithoutDepthOrAtNoStandingHeightIsNoEstimateWithTheReason) {
