@@ -59,6 +59,14 @@ void CheckResults(Pair* p) {
   for (const auto& [reason, count] : p->failures->items()) {
     if (!count.is_number_integer()) throw ReportError(p->file + ": summary.failures." + reason + ": expected a count");
   }
+  if (summary.contains("track_failures")) {
+    p->track_failures = &Require(summary, "track_failures", json::value_t::object, p->file, "summary.");
+    for (const auto& [reason, count] : p->track_failures->items()) {
+      if (!count.is_number_integer()) {
+        throw ReportError(p->file + ": summary.track_failures." + reason + ": expected a count");
+      }
+    }
+  }
   p->frames = &Require(doc, "frames", json::value_t::array, p->file, "");
   for (std::size_t i = 0; i < p->frames->size(); ++i) {
     const json* frame = Find((*p->frames)[i], "frame");

@@ -39,6 +39,9 @@ struct Pair {
   const json* frames = nullptr;    ///< frames[]
   const json* counts = nullptr;    ///< summary.counts
   const json* failures = nullptr;  ///< summary.failures: reason -> count
+  /// summary.track_failures (reason -> count), or nullptr: results written before it, and
+  /// estimators that follow no tracks, have none.
+  const json* track_failures = nullptr;
   const json* timing = nullptr;    ///< timing.json runs[] entry, or nullptr
   std::vector<std::string> outputs;
   std::optional<FrameError> main_error;

@@ -244,7 +244,10 @@ void WriteScenarioSections(const Model& m, Output* out) {
       for (const auto& o : p.outputs) outputs += (outputs.empty() ? "" : ", ") + o;
       out->html += "<h3 id=\"" + pid + "\">" + HtmlEscape(g.name + " / " + p.estimator) + "</h3>\n<p>" +
                    HtmlEscape(EstimatorNote(p.paper) + "; outputs: " + outputs + "; DP " +
-                              ValueText(FigureValue(p, "detection.dp_percent"), "%") + " %; failures: " + FailuresText(p, 0)) +
+                              ValueText(FigureValue(p, "detection.dp_percent"), "%") + " %; failures: " + FailuresText(p, 0) +
+                              (p.track_failures && !p.track_failures->empty()
+                                   ? "; failed tracks (a user not estimated in a frame): " + ReasonCountsText(*p.track_failures, 0)
+                                   : std::string())) +
                    "</p>\n";
       WriteTimeCharts(g, p, pid, out);
       WriteFiguresTable(p, out);

@@ -39,9 +39,11 @@ std::string ValueText(std::optional<double> v, const std::string& unit) {
   return v ? Fixed(*v, DecimalsFor(unit)) : std::string(kNone);
 }
 
-std::string FailuresText(const Pair& p, std::size_t max_reasons) {
+std::string FailuresText(const Pair& p, std::size_t max_reasons) { return ReasonCountsText(*p.failures, max_reasons); }
+
+std::string ReasonCountsText(const json& counts, std::size_t max_reasons) {
   std::vector<std::pair<long long, std::string>> reasons;
-  for (const auto& [reason, count] : p.failures->items()) reasons.emplace_back(count.get<long long>(), reason);
+  for (const auto& [reason, count] : counts.items()) reasons.emplace_back(count.get<long long>(), reason);
   if (reasons.empty()) return "none";
   std::stable_sort(reasons.begin(), reasons.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   std::string out;

@@ -23,6 +23,8 @@ std::string ValueText(std::optional<double> v, const std::string& unit);
 /// Frames without an estimate, by reason: the most frequent max_reasons (0: all), then how
 /// many other reasons there were.
 std::string FailuresText(const Pair& p, std::size_t max_reasons);
+/// The same for a reason -> count object (summary.track_failures).
+std::string ReasonCountsText(const json& counts, std::size_t max_reasons);
 /// What an estimator is, from the results' "paper": "000".."004" for posebench's version of a
 /// paper's method, "reference" for a reference estimator, "external" for `posebench eval`.
 std::string EstimatorNote(const std::string& paper);

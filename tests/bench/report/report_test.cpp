@@ -292,6 +292,32 @@ TEST(ReportTest, WorstFramesAreDrawnAndTheReportIsDeterministic) {
   EXPECT_NE(ReadText(a.html_path).find("<img src=\"data:image/png;base64,"), std::string::npos);
 }
 
+// Tracks an estimator followed but could not estimate are listed with the estimator's
+// failures; results without them (written before they were counted) still read.
+TEST(ReportTest, FailedTracksAreListedBesideTheFailures) {
+  TempDir dir("tracks");
+  const fs::path run_path = CopyFixtureRun(dir.path(), FixtureScenario());
+  const fs::path file = run_path / "results" / "tiny_turn" / "torso_pca.json";
+  json doc = json::parse(ReadText(file));
+  doc["summary"]["track_failures"] = {{"no person found", 7}, {"too few points", 2}};
+  WriteText(file, DumpJson(doc));
+  ReportSummary summary;
+  std::string error;
+  ASSERT_TRUE(WriteReport(ReadRun(run_path), Options(dir.path() / "report", 0), &summary, &error)) << error;
+  const std::string html = ReadText(summary.html_path);
+  EXPECT_NE(html.find("failed tracks (a user not estimated in a frame): no person found ×7; too few points ×2"),
+            std::string::npos);
+  const auto other = html.find(">tiny_turn / fixture_joints</h3>");
+  ASSERT_NE(other, std::string::npos);
+  EXPECT_EQ(html.substr(other, html.find("</p>", other) - other).find("failed tracks"), std::string::npos)
+      << "only the estimator with failed tracks lists them";
+
+  doc["summary"]["track_failures"] = {{"no person found", "seven"}};
+  WriteText(file, DumpJson(doc));
+  EXPECT_FALSE(WriteReport(ReadRun(run_path), Options(dir.path() / "report2", 0), &summary, &error));
+  EXPECT_NE(error.find("summary.track_failures.no person found: expected a count"), std::string::npos) << error;
+}
+
 TEST(ReportTest, MalformedOrMissingInputsNameTheFile) {
   TempDir dir("malformed");
   ASSERT_TRUE(testing::FileExists(kDataDir / "report_run" / "run.json"));
