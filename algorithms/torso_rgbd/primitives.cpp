@@ -152,6 +152,7 @@ bool EllipsoidFitOptions::IsValid(std::string* error) const {
   if (!(min_axis_scale > 0.0 && min_axis_scale <= 1.0) || !(max_axis_scale >= 1.0)) {
     return Fail(error, "need 0 < min_axis_scale <= 1 <= max_axis_scale");
   }
+  if (!(rotation_prior_m_per_rad >= 0.0)) return Fail(error, "rotation_prior_m_per_rad must be >= 0");
   return true;
 }
 
@@ -164,7 +165,8 @@ std::vector<common::OptionField> EllipsoidFitOptions::Fields() {
           {"min_step_fraction", "", "converged when every step is below its first times this", &min_step_fraction},
           {"relative_tolerance", "", "converged when a sweep gains less than this of the cost", &relative_tolerance},
           {"min_axis_scale", "", "semi-axes at least this of the start's", &min_axis_scale},
-          {"max_axis_scale", "", "semi-axes at most this of the start's", &max_axis_scale}};
+          {"max_axis_scale", "", "semi-axes at most this of the start's", &max_axis_scale},
+          {"rotation_prior_m_per_rad", "m/rad", "turning from the start costs every point this many metres per radian (0: no prior)", &rotation_prior_m_per_rad}};
 }
 
 const char* EllipsoidFitTerminationName(EllipsoidFitTermination t) {
@@ -212,8 +214,21 @@ EllipsoidFitSummary FitEllipsoid(const std::vector<Eigen::Vector3d>& points, con
     return true;
   };
 
-  double cost = PseudoDistanceCost(current, points);
-  s.initial_cost_m2 = cost;
+  // Eq. 3, plus the rotation prior: N (prior theta)^2 for the angle theta between the
+  // candidate's axes and the start's.
+  const Eigen::Matrix3d start_axes = axes;
+  const double prior_per_rad2 =
+      static_cast<double>(points.size()) * options.rotation_prior_m_per_rad * options.rotation_prior_m_per_rad;
+  auto objective = [&](const Ellipsoid& e, const Eigen::Matrix3d& e_axes) {
+    double c = PseudoDistanceCost(e, points);
+    if (prior_per_rad2 > 0.0) {
+      const double theta = Eigen::AngleAxisd(start_axes.transpose() * e_axes).angle();
+      c += prior_per_rad2 * theta * theta;
+    }
+    return c;
+  };
+  double cost = objective(current, axes);
+  s.initial_cost_m2 = PseudoDistanceCost(current, points);
   s.cost_evaluations = 1;
   s.termination = EllipsoidFitTermination::kMaxIterations;
   Ellipsoid candidate, best;
@@ -225,7 +240,7 @@ EllipsoidFitSummary FitEllipsoid(const std::vector<Eigen::Vector3d>& points, con
       bool improved = false;
       for (const double sign : {1.0, -1.0}) {
         if (!trial(k, sign * step[k], &candidate, &candidate_axes)) continue;
-        const double c = PseudoDistanceCost(candidate, points);
+        const double c = objective(candidate, candidate_axes);
         ++s.cost_evaluations;
         if (c < best_cost) {
           best_cost = c;

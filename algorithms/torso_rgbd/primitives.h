@@ -102,6 +102,11 @@ struct EllipsoidFitOptions {
   /// unseen depth for a larger ellipsoid.
   double min_axis_scale = 0.7;
   double max_axis_scale = 1.4;
+  /// A Gaussian prior on the rotation away from the start, for fits whose points leave the
+  /// orientation loose (a torso seen side on): turning by theta radians adds
+  /// (rotation_prior_m_per_rad theta)^2 to every point's squared pseudo-distance, as if each
+  /// point moved that many metres per radian. 0: no prior, the paper's eq. 3 alone.
+  double rotation_prior_m_per_rad = 0.0;
   bool IsValid(std::string* error) const;
   /// Names, units and one-line docs of the fields, for setting them by name.
   std::vector<common::OptionField> Fields();
@@ -127,8 +132,9 @@ struct EllipsoidFitSummary {
 
 /// Fits an ellipsoid to `points` from `start` by the finite-difference adaptive-step search:
 /// each sweep tries, per parameter, a step either way and keeps the better one when it lowers
-/// eq. 3 (the step then grows) or shrinks the step when neither does, until no step improves
-/// or a termination condition holds.
+/// the cost (the step then grows) or shrinks the step when neither does, until no step improves
+/// or a termination condition holds. The cost is eq. 3, plus the rotation prior where one is
+/// set; the summary's costs and rms are eq. 3's alone.
 EllipsoidFitSummary FitEllipsoid(const std::vector<Eigen::Vector3d>& points, const Ellipsoid& start,
                                  const EllipsoidFitOptions& options);
 

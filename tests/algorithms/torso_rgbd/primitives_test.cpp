@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "algorithms/common/random.h"
 #include "algorithms/common/rotation.h"
@@ -88,6 +89,42 @@ TEST(EllipsoidFitTest, RecoversAKnownTorsoFromItsVisibleSurface) {
   const Eigen::Vector3d a_fit = fit.ellipsoid.Axis(0), a_true = truth.Axis(0);
   EXPECT_GT(std::abs(a_fit.dot(a_true)), std::cos(common::DegToRad(3.0)));
   EXPECT_LT((fit.ellipsoid.centre_m - truth.centre_m).norm(), 0.02);
+}
+
+// The rotation prior holds the fit to the start's orientation in proportion to its weight:
+// none recovers a torso turned 0.3 rad from the start; a heavy one (a turn costing every point
+// far more than its noise) keeps it near the start; a light one ends between. The summary's
+// costs are eq. 3's alone, prior or not.
+TEST(EllipsoidFitTest, TheRotationPriorHoldsTheTurnNearTheStart) {
+  common::Random random(11);
+  Ellipsoid truth;
+  truth.centre_m = Eigen::Vector3d(0.0, 0.1, 2.5);
+  truth.R = YawPitch(0.3, 0.0).transpose();
+  truth.semi_axes_m = Eigen::Vector3d(0.17, 0.30, 0.11);
+  const std::vector<Eigen::Vector3d> points = VisibleSurface(truth, 600, 0.004, &random);
+  Ellipsoid start = truth;
+  start.R = YawPitch(0.0, 0.0).transpose();
+  // The angle between the fit's axes and the start's (which are the camera's).
+  auto turned_rad = [&](const Ellipsoid& e) { return Eigen::AngleAxisd(e.R.transpose()).angle(); };
+  EllipsoidFitOptions options;
+  options.max_iterations = 40;
+  const EllipsoidFitSummary free = FitEllipsoid(points, start, options);
+  EXPECT_NEAR(turned_rad(free.ellipsoid), 0.3, 0.05);
+  options.rotation_prior_m_per_rad = 1.0;  // 0.1 rad costs every point 10 cm
+  const EllipsoidFitSummary held = FitEllipsoid(points, start, options);
+  EXPECT_LT(turned_rad(held.ellipsoid), 0.05);
+  options.rotation_prior_m_per_rad = 0.01;
+  const EllipsoidFitSummary light = FitEllipsoid(points, start, options);
+  EXPECT_GT(turned_rad(light.ellipsoid), turned_rad(held.ellipsoid) + 0.02);
+  EXPECT_LT(turned_rad(light.ellipsoid), turned_rad(free.ellipsoid) - 0.02);
+  // Held off the points' best turn, the fit fits them worse; its reported cost is eq. 3's.
+  EXPECT_GT(held.final_cost_m2, free.final_cost_m2);
+  EXPECT_NEAR(held.final_cost_m2, PseudoDistanceCost(held.ellipsoid, points), 1e-12);
+  EXPECT_NEAR(held.initial_cost_m2, PseudoDistanceCost(start, points), 1e-12);
+  options.rotation_prior_m_per_rad = -0.1;
+  std::string error;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("rotation_prior_m_per_rad"), std::string::npos) << error;
 }
 
 TEST(EllipsoidFitTest, TooFewPointsIsNoFit) {
