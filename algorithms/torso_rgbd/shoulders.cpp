@@ -5,6 +5,8 @@
 
 #include <Eigen/LU>
 
+#include "algorithms/common/rotation.h"
+
 namespace posebench::torso_rgbd {
 namespace {
 
@@ -240,6 +242,7 @@ bool PairScoringOptions::IsValid(std::string* error) const {
   }
   if (!(width_sigma_h > 0.0) || !(face_distance_sigma_h > 0.0)) return Fail(error, "width_sigma_h and face_distance_sigma_h must be > 0");
   if (!(min_score >= 0.0 && min_score <= 1.0)) return Fail(error, "min_score must be in [0, 1]");
+  if (!(max_roll_deg > 0.0 && max_roll_deg <= 90.0)) return Fail(error, "max_roll_deg must be in (0, 90]");
   return true;
 }
 
@@ -249,12 +252,15 @@ std::vector<common::OptionField> PairScoringOptions::Fields() {
            &face_to_shoulders_h},
           {"width_sigma_h", "fraction of H", "width criterion's sigma", &width_sigma_h},
           {"face_distance_sigma_h", "fraction of H", "face distance criterion's sigma", &face_distance_sigma_h},
-          {"min_score", "", "lowest pair score", &min_score}};
+          {"min_score", "", "lowest pair score", &min_score},
+          {"max_roll_deg", "deg", "a pair's shoulder line tilts at most this from the horizontal", &max_roll_deg}};
 }
 
 ShoulderPair ChoosePair(const std::vector<ShoulderCandidate>& candidates, const Eigen::Vector3d& face_m,
-                        double height_m, const PairScoringOptions& options, const std::vector<bool>* allowed) {
+                        const Eigen::Vector3d& up_m, double height_m, const PairScoringOptions& options,
+                        const std::vector<bool>* allowed) {
   ShoulderPair best;
+  const double max_rise = std::sin(common::DegToRad(options.max_roll_deg));
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     if (candidates[i].image_side != -1 || (allowed && !(*allowed)[i])) continue;
     for (std::size_t j = 0; j < candidates.size(); ++j) {
@@ -262,6 +268,7 @@ ShoulderPair ChoosePair(const std::vector<ShoulderCandidate>& candidates, const 
       const Eigen::Vector3d& a = candidates[i].sphere.centre_m;
       const Eigen::Vector3d& b = candidates[j].sphere.centre_m;
       const double width = (a - b).norm();
+      if (std::abs((a - b).dot(up_m)) > max_rise * width) continue;
       const double face_distance = (face_m - 0.5 * (a + b)).norm();
       const double ew = (width - options.torso_width_h * height_m) / (options.width_sigma_h * height_m);
       const double ed = (face_distance - options.face_to_shoulders_h * height_m) / (options.face_distance_sigma_h * height_m);

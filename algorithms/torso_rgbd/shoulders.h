@@ -144,6 +144,14 @@ struct PairScoringOptions {
   double face_distance_sigma_h = 0.04;
   /// A pair scoring below this (product of the two Gaussians, 1 = exact) is no pair.
   double min_score = 0.05;
+  /// Not in the paper: a pair whose shoulder line is tilted more than this from the horizontal
+  /// is no pair. Side on, a candidate on the head's outline (the hidden shoulder's place) and
+  /// one on the near arm can match the width and the face distance, one shoulder a head too
+  /// high and the other as far too low (test case 1 at 80 deg: 60 deg of tilt, 18 cm above and
+  /// 19 cm below the true joints), and the torso fitted from them turns 30-40 deg too far. A
+  /// person's shoulder line leans by about as much as the torso bends sideways, 30-40 deg at
+  /// most, and the sphere centres' depth noise tilts a pair seen side on further. Degrees.
+  double max_roll_deg = 50.0;
   bool IsValid(std::string* error) const;
   /// Names, units and one-line docs of the fields, for setting them by name.
   std::vector<common::OptionField> Fields();
@@ -157,11 +165,11 @@ struct ShoulderPair {
 };
 
 /// Step 4: the best pair of one image-left (the user's right) and one image-right candidate.
-/// face_m: the face centroid in the camera frame. `allowed` (optional, one flag per
-/// candidate) restricts the pairs to candidates it marks: the tracked user's shoulder filters
-/// admit those within their gates.
+/// face_m: the face centroid in the camera frame; up_m: the world's up in the camera frame
+/// (unit). `allowed` (optional, one flag per candidate) restricts the pairs to candidates it
+/// marks: the tracked user's shoulder filters admit those within their gates.
 ShoulderPair ChoosePair(const std::vector<ShoulderCandidate>& candidates, const Eigen::Vector3d& face_m,
-                        double height_m, const PairScoringOptions& options,
+                        const Eigen::Vector3d& up_m, double height_m, const PairScoringOptions& options,
                         const std::vector<bool>* allowed = nullptr);
 
 }  // namespace posebench::torso_rgbd

@@ -137,9 +137,11 @@ bool Options::IsValid(std::string* error) const {
       !(coast_gate_scale >= 1.0)) {
     return Fail(error, "need coast_s >= 0, 0 <= coast_min_yaw_deg < coast_max_yaw_deg and coast_gate_scale >= 1");
   }
+  if (!(coast_rotation_prior_m_per_rad >= 0.0)) return Fail(error, "coast_rotation_prior_m_per_rad must be >= 0");
   if (!(pair_width_tolerance > 0.0) || !(max_pair_turn_deg > 0.0)) {
     return Fail(error, "pair_width_tolerance and max_pair_turn_deg must be > 0");
   }
+  if (width_seed_pairs < 1) return Fail(error, "width_seed_pairs must be >= 1");
   if (max_missed_frames < 0 || face_memory_frames < 0 || face_memory_max_frames < 0) {
     return Fail(error, "max_missed_frames, face_memory_frames and face_memory_max_frames must be >= 0");
   }
@@ -184,6 +186,7 @@ std::vector<common::OptionField> Options::Fields() {
       {"turn_margin_deg", "deg", "a torso yaw may always change by this much", &turn_margin_deg},
       {"max_missed_frames", "frames", "frames of predicted shoulders before a user is not reported", &max_missed_frames},
       {"pair_width_tolerance", "", "a tracked pair's width may differ from the user's by this fraction", &pair_width_tolerance},
+      {"width_seed_pairs", "pairs", "the user's shoulder width starts as the median of this many facing pairs", &width_seed_pairs},
       {"max_pair_turn_deg", "deg", "a tracked pair may turn this far from the prediction", &max_pair_turn_deg},
       {"reacquire_memory_s", "s", "a user lost this recently is found again only by a pair the turn rate allows",
        &reacquire_memory_s},
@@ -191,6 +194,7 @@ std::vector<common::OptionField> Options::Fields() {
       {"coast_min_yaw_deg", "deg", "only a user last turned at least this far coasts", &coast_min_yaw_deg},
       {"coast_max_yaw_deg", "deg", "a coasting torso turned further from the camera is refused", &coast_max_yaw_deg},
       {"coast_gate_scale", "", "coasting torso points lie inside the last torso scaled by this", &coast_gate_scale},
+      {"coast_rotation_prior_m_per_rad", "m/rad", "a coasting torso's turn from the last costs every point this", &coast_rotation_prior_m_per_rad},
       {"confirm_frames", "frames", "a user found again far off the last yaw is confirmed over this many frames", &confirm_frames},
       {"confirm_turn_deg", "deg", "found again further than this from the last yaw needs confirming", &confirm_turn_deg},
       {"confirm_memory_s", "s", "the last yaw counts this long for confirming", &confirm_memory_s},
@@ -411,9 +415,9 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
         const ShoulderCandidate& c = detection->candidates[k];
         gated_[k] = predicted[c.image_side < 0 ? 1 : 0].Mahalanobis2(c.sphere.centre_m) <= options_.filter.gate_chi2;
       }
-      pair = ChoosePair(detection->candidates, face_m, H, options_.pairs, &gated_);
+      pair = ChoosePair(detection->candidates, face_m, up_m, H, options_.pairs, &gated_);
     }
-    if (!pair.found) pair = ChoosePair(detection->candidates, face_m, H, options_.pairs);
+    if (!pair.found) pair = ChoosePair(detection->candidates, face_m, up_m, H, options_.pairs);
     out->pair = pair;
     // A tracked user's shoulders are one rigid pair: a pair much wider or narrower than the
     // user's shoulders, or turned further than a frame allows from the prediction, is two
@@ -459,7 +463,17 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
     const Eigen::Vector3d lateral = left - right;
     const double facing = std::abs(lateral.normalized().dot(face_m.normalized()));
     if (measured && facing < std::sin(common::DegToRad(30.0))) {
-      user->shoulder_width_m = user->shoulder_width_m > 0.0 ? 0.9 * user->shoulder_width_m + 0.1 * lateral.norm() : lateral.norm();
+      if (user->shoulder_width_m > 0.0) {
+        user->shoulder_width_m = 0.9 * user->shoulder_width_m + 0.1 * lateral.norm();
+      } else {
+        std::vector<double>& seed = user->width_seed_m;
+        seed.push_back(lateral.norm());
+        if (static_cast<int>(seed.size()) >= options_.width_seed_pairs) {
+          std::nth_element(seed.begin(), seed.begin() + static_cast<std::ptrdiff_t>(seed.size() / 2), seed.end());
+          user->shoulder_width_m = seed[seed.size() / 2];
+          seed.clear();
+        }
+      }
     }
   } else if (tracking) {
     user->shoulder[0].Predict(time_s);
@@ -780,7 +794,9 @@ bool TorsoTracker::CoastTorso(const User& user, const cv::Mat& depth_m, const Si
   out->torso_points = static_cast<int>(points_.size());
   if (out->torso_points < options_.min_torso_points) return false;
   torso_points_.assign(points_.begin(), points_.end());
-  out->torso_fit = FitEllipsoid(points_, last, options_.torso_fit);
+  EllipsoidFitOptions fit = options_.torso_fit;
+  fit.rotation_prior_m_per_rad = options_.coast_rotation_prior_m_per_rad;
+  out->torso_fit = FitEllipsoid(points_, last, fit);
   out->torso = out->torso_fit.ellipsoid;
   return out->torso_fit.Usable();
 }

@@ -165,6 +165,10 @@ struct Options {
   /// max_pair_turn_deg from the predicted pair's.
   double pair_width_tolerance = 0.2;
   double max_pair_turn_deg = 30.0;
+  /// The user's shoulder width is the median of the first width_seed_pairs pairs that face
+  /// the camera, then their running mean: one wrong pair (a user turning as they walk in) must
+  /// not set the width that every later pair is held to.
+  int width_seed_pairs = 5;
   /// A user whose filters were lost at most this long ago is found again only by a pair of
   /// the user's width turned from the last measured one by at most turn_margin_deg plus
   /// max_turn_rate_dps times the time since. Seconds.
@@ -207,6 +211,12 @@ struct Options {
   /// a fit that has swung past that has drifted.
   double coast_max_yaw_deg = 100.0;
   double coast_gate_scale = 1.3;
+  /// The coasting fit's rotation prior (EllipsoidFitOptions::rotation_prior_m_per_rad): side
+  /// on, the torso's one visible side and the arm along it leave its turn loose, and the fit
+  /// runs off by tens of degrees within a few frames; a turn from the last torso costs every
+  /// point this many metres per radian (0.05: 10 degrees cost as much as 9 mm at every point,
+  /// about the depth noise at 2 m). Metres per radian.
+  double coast_rotation_prior_m_per_rad = 0.05;
   /// A track classified as a face stays one through this many frames the skin tracker
   /// classifies otherwise (a face turned to the side shows less of its shape).
   int face_memory_frames = 30;
@@ -286,6 +296,7 @@ class TorsoTracker {
     double last_measured_s = 0.0;  ///< when a pair last reached the filters
     Eigen::Vector3d last_lateral_m = Eigen::Vector3d::Zero();  ///< left - right when last measured
     double shoulder_width_m = 0.0;  ///< running estimate from pairs facing the camera; 0 before
+    std::vector<double> width_seed_m;  ///< the widths of the first pairs (Options::width_seed_pairs)
     /// The last torso reported (coasting frames included), its front, and when a torso was
     /// last reported with shoulders.
     bool has_torso = false;

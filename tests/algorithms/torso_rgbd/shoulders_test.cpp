@@ -9,12 +9,16 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <set>
 
 #include "tests/algorithms/torso_rgbd/synthetic_person.h"
 
 namespace posebench::torso_rgbd {
 namespace {
+
+// The world's up in the camera frame of a level camera (OpenCV: y down).
+const Eigen::Vector3d kCameraUp(0.0, -1.0, 0.0);
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -181,7 +185,7 @@ TEST_F(ShoulderDetectorTest, FindsTheNeckOnBothSidesAndASphereAtEachShoulder) {
 
   // The anthropometric choice among all the candidates (the head's sides are some) is the
   // shoulders' pair, with the paper's ratios (the scene's: 0.22 H apart, 0.15 H from the face).
-  const ShoulderPair pair = ChoosePair(d.candidates, FaceM(), scale.height_m, PaperRatios());
+  const ShoulderPair pair = ChoosePair(d.candidates, FaceM(), kCameraUp, scale.height_m, PaperRatios());
   ASSERT_TRUE(pair.found);
   const ShoulderCandidate& right = d.candidates[static_cast<std::size_t>(pair.right)];
   const ShoulderCandidate& left = d.candidates[static_cast<std::size_t>(pair.left)];
@@ -256,7 +260,7 @@ TEST(ChoosePairTest, PicksThePairThatFitsTheRatiosOutOfDistractors) {
       At(-1, {-kHalfWidth, y - 0.12, 2.0}),  // 5: too high (the head's side)
   };
   const PairScoringOptions options = PaperRatios();
-  const ShoulderPair pair = ChoosePair(candidates, kFace, kHeight, options);
+  const ShoulderPair pair = ChoosePair(candidates, kFace, kCameraUp, kHeight, options);
   ASSERT_TRUE(pair.found);
   EXPECT_EQ(pair.right, 2);
   EXPECT_EQ(pair.left, 3);
@@ -266,7 +270,7 @@ TEST(ChoosePairTest, PicksThePairThatFitsTheRatiosOutOfDistractors) {
 
   // The score is the product of the two Gaussians, for a pair that is off in both.
   std::vector<ShoulderCandidate> off = {At(-1, {-0.20, y + 0.03, 2.0}), At(1, {0.17, y + 0.01, 2.02})};
-  const ShoulderPair p = ChoosePair(off, kFace, kHeight, options);
+  const ShoulderPair p = ChoosePair(off, kFace, kCameraUp, kHeight, options);
   ASSERT_TRUE(p.found);
   const Eigen::Vector3d a = off[0].sphere.centre_m, b = off[1].sphere.centre_m;
   const double width = (a - b).norm(), distance = (kFace - 0.5 * (a + b)).norm();
@@ -277,10 +281,35 @@ TEST(ChoosePairTest, PicksThePairThatFitsTheRatiosOutOfDistractors) {
 
   // The same choice whatever the candidates' order.
   std::vector<ShoulderCandidate> reversed(candidates.rbegin(), candidates.rend());
-  const ShoulderPair r = ChoosePair(reversed, kFace, kHeight, options);
+  const ShoulderPair r = ChoosePair(reversed, kFace, kCameraUp, kHeight, options);
   ASSERT_TRUE(r.found);
   EXPECT_EQ(r.right, 5 - 2);
   EXPECT_EQ(r.left, 5 - 3);
+}
+
+TEST(ChoosePairTest, APairTiltedFurtherThanMaxRollIsNoPair) {
+  // Side on: a candidate on the head's outline and one on the near arm, as wide apart as the
+  // shoulders and their midpoint where the shoulders' is, but their line tilted 60 deg.
+  const double y = kFace.y() + 0.18 * kHeight;
+  const double rise = 0.5 * 0.25 * kHeight * std::sin(60.0 * std::numbers::pi / 180.0);
+  const double run = 0.5 * 0.25 * kHeight * std::cos(60.0 * std::numbers::pi / 180.0);
+  const std::vector<ShoulderCandidate> steep = {At(-1, {-run, y + rise, 2.0}), At(1, {run, y - rise, 2.0})};
+  PairScoringOptions options = PaperRatios();
+  options.max_roll_deg = 90.0;
+  const ShoulderPair loose = ChoosePair(steep, kFace, kCameraUp, kHeight, options);
+  ASSERT_TRUE(loose.found);
+  EXPECT_NEAR(loose.score, 1.0, 1e-9);  // the ratios alone cannot tell
+  options.max_roll_deg = 50.0;
+  EXPECT_FALSE(ChoosePair(steep, kFace, kCameraUp, kHeight, options).found);
+  options.max_roll_deg = 61.0;
+  EXPECT_TRUE(ChoosePair(steep, kFace, kCameraUp, kHeight, options).found);
+  // The tilt is from the world's horizontal: the same pair seen by a camera rolled 60 deg
+  // the other way is level.
+  const double r = 60.0 * std::numbers::pi / 180.0;
+  const Eigen::Vector3d rolled_up(-std::sin(r), -std::cos(r), 0.0);
+  options.max_roll_deg = 5.0;
+  EXPECT_TRUE(ChoosePair(steep, kFace, rolled_up, kHeight, options).found);
+  EXPECT_FALSE(ChoosePair(steep, kFace, kCameraUp, kHeight, options).found);
 }
 
 TEST(ChoosePairTest, OnlyAllowedCandidatesPair) {
@@ -289,19 +318,19 @@ TEST(ChoosePairTest, OnlyAllowedCandidatesPair) {
   const double y = kFace.y() + kDrop;
   const std::vector<ShoulderCandidate> candidates = {At(-1, {-kHalfWidth, y, 2.0}), At(1, {kHalfWidth, y, 2.0}),
                                                      At(-1, {-kHalfWidth + 0.03, y + 0.02, 2.0})};
-  const ShoulderPair all = ChoosePair(candidates, kFace, kHeight, PaperRatios());
+  const ShoulderPair all = ChoosePair(candidates, kFace, kCameraUp, kHeight, PaperRatios());
   ASSERT_TRUE(all.found);
   EXPECT_EQ(all.right, 0);
   const std::vector<bool> not_first = {false, true, true};
-  const ShoulderPair rest = ChoosePair(candidates, kFace, kHeight, PaperRatios(), &not_first);
+  const ShoulderPair rest = ChoosePair(candidates, kFace, kCameraUp, kHeight, PaperRatios(), &not_first);
   ASSERT_TRUE(rest.found);
   EXPECT_EQ(rest.right, 2);
   EXPECT_EQ(rest.left, 1);
   EXPECT_LT(rest.score, all.score);
   const std::vector<bool> no_left = {true, false, true};
-  EXPECT_FALSE(ChoosePair(candidates, kFace, kHeight, PaperRatios(), &no_left).found);
+  EXPECT_FALSE(ChoosePair(candidates, kFace, kCameraUp, kHeight, PaperRatios(), &no_left).found);
   const std::vector<bool> every = {true, true, true};
-  EXPECT_EQ(ChoosePair(candidates, kFace, kHeight, PaperRatios(), &every).right, 0);
+  EXPECT_EQ(ChoosePair(candidates, kFace, kCameraUp, kHeight, PaperRatios(), &every).right, 0);
 }
 
 TEST(ChoosePairTest, TheRatiosAreTheOptions) {
@@ -311,22 +340,22 @@ TEST(ChoosePairTest, TheRatiosAreTheOptions) {
                                                At(1, {0.17, y, 2.0})};
   PairScoringOptions narrow = PaperRatios();
   narrow.torso_width_h = 0.2;  // 0.34 m
-  const ShoulderPair pair = ChoosePair(candidates, kFace, kHeight, narrow);
+  const ShoulderPair pair = ChoosePair(candidates, kFace, kCameraUp, kHeight, narrow);
   ASSERT_TRUE(pair.found);
   EXPECT_EQ(pair.right, 1);
   EXPECT_EQ(pair.left, 2);
-  EXPECT_EQ(ChoosePair(candidates, kFace, kHeight, PaperRatios()).right, 0);
+  EXPECT_EQ(ChoosePair(candidates, kFace, kCameraUp, kHeight, PaperRatios()).right, 0);
   // And face_to_shoulders_h: with 0.25 H (0.425 m) a pair lower down wins.
   std::vector<ShoulderCandidate> drops = {At(-1, {-kHalfWidth, y, 2.0}), At(1, {kHalfWidth, y, 2.0}),
                                           At(-1, {-kHalfWidth, kFace.y() + 0.425, 2.0}),
                                           At(1, {kHalfWidth, kFace.y() + 0.425, 2.0})};
   PairScoringOptions low = PaperRatios();
   low.face_to_shoulders_h = 0.25;
-  const ShoulderPair lower = ChoosePair(drops, kFace, kHeight, low);
+  const ShoulderPair lower = ChoosePair(drops, kFace, kCameraUp, kHeight, low);
   ASSERT_TRUE(lower.found);
   EXPECT_EQ(lower.right, 2);
   EXPECT_EQ(lower.left, 3);
-  const ShoulderPair upper = ChoosePair(drops, kFace, kHeight, PaperRatios());
+  const ShoulderPair upper = ChoosePair(drops, kFace, kCameraUp, kHeight, PaperRatios());
   EXPECT_EQ(upper.right, 0);
   EXPECT_EQ(upper.left, 1);
 }
@@ -335,14 +364,14 @@ TEST(ChoosePairTest, NoPairFromOneSideOnlyOrBelowTheMinimumScore) {
   const double y = kFace.y() + kDrop;
   // A perfect width and drop, but both on the image's left: not a pair.
   const ShoulderPair one_side =
-      ChoosePair({At(-1, {-kHalfWidth, y, 2.0}), At(-1, {kHalfWidth, y, 2.0})}, kFace, kHeight, PaperRatios());
+      ChoosePair({At(-1, {-kHalfWidth, y, 2.0}), At(-1, {kHalfWidth, y, 2.0})}, kFace, kCameraUp, kHeight, PaperRatios());
   EXPECT_FALSE(one_side.found);
   EXPECT_FALSE(
-      ChoosePair({At(1, {-kHalfWidth, y, 2.0}), At(1, {kHalfWidth, y, 2.0})}, kFace, kHeight, PaperRatios()).found);
-  EXPECT_FALSE(ChoosePair({}, kFace, kHeight, PaperRatios()).found);
+      ChoosePair({At(1, {-kHalfWidth, y, 2.0}), At(1, {kHalfWidth, y, 2.0})}, kFace, kCameraUp, kHeight, PaperRatios()).found);
+  EXPECT_FALSE(ChoosePair({}, kFace, kCameraUp, kHeight, PaperRatios()).found);
   // Twice the width and far below the face: every pair scores below min_score.
   const ShoulderPair far =
-      ChoosePair({At(-1, {-2.0 * kHalfWidth, y + 0.2, 2.0}), At(1, {2.0 * kHalfWidth, y + 0.2, 2.0})}, kFace, kHeight,
+      ChoosePair({At(-1, {-2.0 * kHalfWidth, y + 0.2, 2.0}), At(1, {2.0 * kHalfWidth, y + 0.2, 2.0})}, kFace, kCameraUp, kHeight,
                  PaperRatios());
   EXPECT_FALSE(far.found);
   EXPECT_EQ(far.right, -1);
@@ -351,12 +380,12 @@ TEST(ChoosePairTest, NoPairFromOneSideOnlyOrBelowTheMinimumScore) {
   // min_score = 0.7.
   const std::vector<ShoulderCandidate> sigma_off = {At(-1, {-kHalfWidth - 0.02 * kHeight, y, 2.0}),
                                                     At(1, {kHalfWidth + 0.02 * kHeight, y, 2.0})};
-  const ShoulderPair ok = ChoosePair(sigma_off, kFace, kHeight, PaperRatios());
+  const ShoulderPair ok = ChoosePair(sigma_off, kFace, kCameraUp, kHeight, PaperRatios());
   ASSERT_TRUE(ok.found);
   EXPECT_NEAR(ok.score, std::exp(-0.5), 1e-9);
   PairScoringOptions strict = PaperRatios();
   strict.min_score = 0.7;
-  EXPECT_FALSE(ChoosePair(sigma_off, kFace, kHeight, strict).found);
+  EXPECT_FALSE(ChoosePair(sigma_off, kFace, kCameraUp, kHeight, strict).found);
 }
 
 TEST(ShoulderOptionsTest, DefaultsAreValidAndBadValuesAreRejected) {
