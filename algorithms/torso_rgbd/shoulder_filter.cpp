@@ -104,4 +104,16 @@ bool ShoulderFilter::Update(double time_s, const Eigen::Vector3d& measured_m) {
   return true;
 }
 
+void ShoulderWidth::Add(double width_m) {
+  if (width_m_ > 0.0) {
+    width_m_ += gain_ * (width_m - width_m_);
+    return;
+  }
+  seed_m_.push_back(width_m);
+  if (static_cast<int>(seed_m_.size()) < seed_pairs_) return;
+  std::nth_element(seed_m_.begin(), seed_m_.begin() + static_cast<std::ptrdiff_t>(seed_m_.size() / 2), seed_m_.end());
+  width_m_ = seed_m_[seed_m_.size() / 2];
+  seed_m_.clear();
+}
+
 }  // namespace posebench::torso_rgbd

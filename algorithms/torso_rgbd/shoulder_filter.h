@@ -11,6 +11,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -79,6 +80,24 @@ class ShoulderFilter {
   double time_s_ = 0.0;
   Vector6d x_ = Vector6d::Zero();
   Matrix6d P_ = Matrix6d::Identity();
+};
+
+/// A user's shoulder width from the pairs that face the camera: the median of the first
+/// seed_pairs widths, then a running mean that moves by `gain` of each new width towards it.
+/// One wrong pair among the first (a user turning as they walk in) does not set the width that
+/// later pairs are held to. Metres.
+class ShoulderWidth {
+ public:
+  explicit ShoulderWidth(int seed_pairs = 5, double gain = 0.1) : seed_pairs_(seed_pairs), gain_(gain) {}
+  void Add(double width_m);
+  /// 0 until seed_pairs widths were added.
+  double width_m() const { return width_m_; }
+
+ private:
+  int seed_pairs_;
+  double gain_;
+  std::vector<double> seed_m_;
+  double width_m_ = 0.0;
 };
 
 }  // namespace posebench::torso_rgbd

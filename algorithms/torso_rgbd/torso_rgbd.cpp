@@ -264,7 +264,7 @@ const std::vector<UserResult>& TorsoTracker::Process(double time_s, const cv::Ma
   for (const skin_tracker::ClassifiedBlob& b : frame.blobs) {
     if (b.blob_class == common::BlobClass::kObject) continue;
     if (!RememberedFace(b.track_id)) continue;
-    User& user = users_.try_emplace(b.track_id, options_.filter, camera).first->second;
+    User& user = users_.try_emplace(b.track_id, options_.filter, camera, options_.width_seed_pairs).first->second;
     user.last_seen_frame = frame_;
     UserResult& out = results_.emplace_back();
     out.track_id = b.track_id;
@@ -434,7 +434,7 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
           tracking ? Eigen::Vector3d(predicted[0].position_m() - predicted[1].position_m()) : user->last_lateral_m;
       const double max_turn_deg = tracking ? options_.max_pair_turn_deg
                                            : options_.turn_margin_deg + options_.max_turn_rate_dps * since_s;
-      if (!PairFitsTrack(lateral, reference, up_m, user->shoulder_width_m, options_.pair_width_tolerance, max_turn_deg)) {
+      if (!PairFitsTrack(lateral, reference, up_m, user->shoulder_width.width_m(), options_.pair_width_tolerance, max_turn_deg)) {
         pair = ShoulderPair{};
       }
     }
@@ -463,17 +463,7 @@ void TorsoTracker::ProcessUser(double time_s, const skin_tracker::ClassifiedBlob
     const Eigen::Vector3d lateral = left - right;
     const double facing = std::abs(lateral.normalized().dot(face_m.normalized()));
     if (measured && facing < std::sin(common::DegToRad(30.0))) {
-      if (user->shoulder_width_m > 0.0) {
-        user->shoulder_width_m = 0.9 * user->shoulder_width_m + 0.1 * lateral.norm();
-      } else {
-        std::vector<double>& seed = user->width_seed_m;
-        seed.push_back(lateral.norm());
-        if (static_cast<int>(seed.size()) >= options_.width_seed_pairs) {
-          std::nth_element(seed.begin(), seed.begin() + static_cast<std::ptrdiff_t>(seed.size() / 2), seed.end());
-          user->shoulder_width_m = seed[seed.size() / 2];
-          seed.clear();
-        }
-      }
+      user->shoulder_width.Add(lateral.norm());
     }
   } else if (tracking) {
     user->shoulder[0].Predict(time_s);

@@ -295,8 +295,7 @@ class TorsoTracker {
     int missed = 0;              ///< consecutive frames without a pair that reached the filters
     double last_measured_s = 0.0;  ///< when a pair last reached the filters
     Eigen::Vector3d last_lateral_m = Eigen::Vector3d::Zero();  ///< left - right when last measured
-    double shoulder_width_m = 0.0;  ///< running estimate from pairs facing the camera; 0 before
-    std::vector<double> width_seed_m;  ///< the widths of the first pairs (Options::width_seed_pairs)
+    ShoulderWidth shoulder_width;  ///< from the pairs facing the camera; 0 before enough
     /// The last torso reported (coasting frames included), its front, and when a torso was
     /// last reported with shoulders.
     bool has_torso = false;
@@ -306,7 +305,8 @@ class TorsoTracker {
     bool has_yaw = false;  ///< a yaw was reported: last_yaw_rad at last_yaw_time_s
     double last_yaw_rad = 0.0, last_yaw_time_s = 0.0;
     int last_seen_frame = -1;
-    User(const ShoulderFilterOptions& o, const common::PinholeCamera& k) : shoulder{ShoulderFilter(o, k), ShoulderFilter(o, k)} {}
+    User(const ShoulderFilterOptions& o, const common::PinholeCamera& k, int width_seed_pairs)
+        : shoulder{ShoulderFilter(o, k), ShoulderFilter(o, k)}, shoulder_width(width_seed_pairs) {}
   };
   // The user's filters carry on: started, and a pair measured within max_missed_frames.
   bool Alive(const User& user) const;

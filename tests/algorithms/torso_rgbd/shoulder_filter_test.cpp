@@ -254,6 +254,26 @@ TEST(ShoulderFilterTest, PredictGrowsTheCovarianceAsTheConstantVelocityModelSays
   EXPECT_EQ(moving.velocity_mps(), v);
 }
 
+// The width every later pair is held to: nothing until the seed pairs are in, then their
+// median, so that one wrong pair among them (0.28 m, a user turning as they walk in, against
+// 0.45 m) does not set it; then a running mean.
+TEST(ShoulderWidthTest, TheMedianOfTheFirstPairsThenARunningMean) {
+  ShoulderWidth width(5, 0.1);
+  EXPECT_EQ(width.width_m(), 0.0);
+  for (const double w : {0.28, 0.45, 0.46, 0.44}) {
+    width.Add(w);
+    EXPECT_EQ(width.width_m(), 0.0) << "not before 5 pairs";
+  }
+  width.Add(0.45);
+  EXPECT_DOUBLE_EQ(width.width_m(), 0.45);
+  width.Add(0.55);
+  EXPECT_DOUBLE_EQ(width.width_m(), 0.45 + 0.1 * (0.55 - 0.45));
+  // One seed pair: the first width is the width, as before the seed.
+  ShoulderWidth one(1, 0.1);
+  one.Add(0.28);
+  EXPECT_DOUBLE_EQ(one.width_m(), 0.28);
+}
+
 TEST(ShoulderFilterOptionsTest, DefaultsAreValidAndBadValuesAreNamed) {
   std::string error;
   EXPECT_TRUE(ShoulderFilterOptions{}.IsValid(&error)) << error;
