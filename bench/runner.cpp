@@ -312,13 +312,10 @@ json ResultsJson(const std::string& suite, const SequenceRunResult& sequence,
     return doc;
   }
   const SequenceScorer& s = *estimator.scorer;
-  json failures = json::object();
-  for (const auto& [reason, count] : s.Failures()) failures[reason] = count;
-  json track_failures = json::object();
-  for (const auto& [reason, count] : s.TrackFailures()) track_failures[reason] = count;
+  // A map of reason -> count is a JSON object (an empty map an empty object).
   doc["summary"] = {{"counts", s.CountsJson()},
-                    {"failures", failures},
-                    {"track_failures", track_failures},
+                    {"failures", json(s.Failures())},
+                    {"track_failures", json(s.TrackFailures())},
                     {"figures", FiguresToJson(s.Summary())}};
   if (with_frames) doc["frames"] = s.FramesJson();
   return doc;

@@ -302,13 +302,21 @@ bool SequenceScorer::Add(int frame_index, const std::optional<common::Estimate>&
   return true;
 }
 
+namespace {
+
+// A failure's key in the summary's counts: its kind (its detail differs from frame to frame),
+// marked when nobody was in view.
+std::string FailureKey(common::Failure failure, int people_present) {
+  const std::string name = common::FailureName(failure);
+  return people_present > 0 ? name : name + " (person not in view)";
+}
+
+}  // namespace
+
 std::map<std::string, int> SequenceScorer::Failures() const {
   std::map<std::string, int> out;
   for (const Frame& f : frames_) {
-    if (f.valid) continue;
-    // Counted by the failure's kind; its detail differs from frame to frame.
-    const std::string name = common::FailureName(f.failure);
-    ++out[f.people_present > 0 ? name : name + " (person not in view)"];
+    if (!f.valid) ++out[FailureKey(f.failure, f.people_present)];
   }
   return out;
 }
@@ -316,10 +324,7 @@ std::map<std::string, int> SequenceScorer::Failures() const {
 std::map<std::string, int> SequenceScorer::TrackFailures() const {
   std::map<std::string, int> out;
   for (const Frame& f : frames_) {
-    for (const common::TrackFailure& t : f.track_failures) {
-      const std::string name = common::FailureName(t.failure);
-      ++out[f.people_present > 0 ? name : name + " (person not in view)"];
-    }
+    for (const common::TrackFailure& t : f.track_failures) ++out[FailureKey(t.failure, f.people_present)];
   }
   return out;
 }

@@ -896,7 +896,6 @@ common::Estimate TorsoRgbdEstimator::Process(const common::Observation& observat
     }
   }
   int rgbd_cameras = 0;
-  const UserResult* first_failure = nullptr;
   for (std::size_t k = 0; k < observation.cameras.size(); ++k) {
     const common::CameraObservation& camera = observation.cameras[k];
     if (camera.bgr.empty() || !camera.HasDepth() || camera.IsFisheye()) continue;
@@ -910,7 +909,6 @@ common::Estimate TorsoRgbdEstimator::Process(const common::Observation& observat
         observation.time_s, camera.bgr, camera.depth_m, std::get<common::PinholeCamera>(camera.model), camera.T_world_camera);
     for (const UserResult& u : users) {
       if (!u.ok) {
-        if (!first_failure) first_failure = &u;
         estimate.track_failures.push_back({static_cast<int>(k), u.track_id, u.failure, u.detail});
         continue;
       }
@@ -943,8 +941,9 @@ common::Estimate TorsoRgbdEstimator::Process(const common::Observation& observat
     estimate.Fail(common::Failure::kMissingInput, "no pinhole camera gives both colour and depth");
   } else if (!estimate.people.empty()) {
     estimate.valid = true;
-  } else if (first_failure) {
-    estimate.Fail(first_failure->failure, "face " + std::to_string(first_failure->track_id) + ": " + first_failure->detail);
+  } else if (!estimate.track_failures.empty()) {
+    const common::TrackFailure& first = estimate.track_failures.front();
+    estimate.Fail(first.failure, "face " + std::to_string(first.track_id) + ": " + first.detail);
   } else {
     estimate.Fail(common::Failure::kNoPersonFound, "no face among the skin tracker's blobs");
   }
